@@ -1,0 +1,1 @@
+//! Constrained single- and multi-objective search with indicators and test problems.

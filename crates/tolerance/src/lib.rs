@@ -1,0 +1,1 @@
+//! Sobol-sequence manufacturing-tolerance analysis and robustness statistics.

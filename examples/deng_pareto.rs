@@ -1,0 +1,2 @@
+//! Main job (placeholder until the facade workflow lands).
+fn main() {}
