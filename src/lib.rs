@@ -1,10 +1,18 @@
 //! flapmech: design of flapping-wing mechanisms for micro air vehicles.
 //!
-//! The facade re-exports the five solver crates; the composed workflow lives
-//! here once they are in place.
+//! The facade re-exports the five solver crates and composes them into the
+//! paper's workflow.
 
 pub use linkage_fem;
 pub use moo_search;
 pub use tolerance;
 pub use uvlm2d;
 pub use wing_power;
+
+pub mod cli;
+pub mod error;
+pub mod output;
+pub mod plot;
+pub mod topology;
+
+pub use error::FlapError;
