@@ -9,8 +9,10 @@ pub use tolerance;
 pub use uvlm2d;
 pub use wing_power;
 
+pub mod baseline;
 pub mod cli;
 pub mod error;
+pub mod kinematics;
 pub mod output;
 pub mod plot;
 pub mod topology;
