@@ -381,3 +381,45 @@ pub fn synthesize(topology: Topology, seed: u64, budget: SynthesisBudget) -> Opt
         seed,
     })
 }
+
+/// Margin (crank lengths) by which the box exceeds the baseline's workspace.
+pub const BOX_MARGIN: f64 = 1.0;
+
+impl Baseline {
+    /// The box constraint of the topology: the rectangle enclosing every node
+    /// of this baseline over its cycle, grown by [`BOX_MARGIN`] on each side
+    /// (paper: "a rectangular boundary that encloses the workspace and the
+    /// mechanism with the existing dimensions").
+    pub fn region(&self) -> Vec<P2> {
+        let cyc = kinematics::solve(self.topology, &self.layout, 360);
+        let mut pts: Vec<P2> = self.layout.clone();
+        if let Some(c) = cyc {
+            for p in c.nodes {
+                pts.extend(p);
+            }
+        }
+        let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+        for p in pts {
+            x0 = x0.min(p[0]);
+            y0 = y0.min(p[1]);
+            x1 = x1.max(p[0]);
+            y1 = y1.max(p[1]);
+        }
+        let m = BOX_MARGIN;
+        vec![[x0 - m, y0 - m], [x1 + m, y0 - m], [x1 + m, y1 + m], [x0 - m, y1 + m]]
+    }
+
+    /// Loads the shipped baseline of a topology (`data/baselines/<T>.json`,
+    /// compiled into the library).
+    pub fn shipped(topology: Topology) -> Self {
+        let text = match topology {
+            Topology::D => include_str!("../data/baselines/D.json"),
+            Topology::K => include_str!("../data/baselines/K.json"),
+            Topology::C => include_str!("../data/baselines/C.json"),
+        };
+        serde_json::from_str(text).unwrap_or_else(|e| {
+            // The files are part of the crate; a parse failure is a build defect.
+            panic!("shipped baseline {topology} is malformed: {e}")
+        })
+    }
+}

@@ -9,6 +9,24 @@ pub enum FlapError {
     /// Bad command-line arguments.
     #[error("usage: {0}")]
     Usage(String),
+    /// An invalid configuration or design vector.
+    #[error("configuration: {0}")]
+    Config(String),
+    /// A design could not be evaluated.
+    #[error("evaluation: {0}")]
+    Evaluation(String),
+    /// The mechanism model or its simulation failed.
+    #[error("mechanism: {0}")]
+    Mechanism(#[from] linkage_fem::ModelError),
+    /// The aerodynamic solver failed.
+    #[error("aerodynamics: {0}")]
+    Uvlm(#[from] uvlm2d::UvlmError),
+    /// The lift/power model failed.
+    #[error("wing power: {0}")]
+    WingPower(#[from] wing_power::WingPowerError),
+    /// The search failed.
+    #[error("search: {0}")]
+    Search(#[from] moo_search::MooError),
     /// A file could not be read or written.
     #[error("{path}: {source}")]
     Io {

@@ -12,9 +12,12 @@ pub use wing_power;
 pub mod baseline;
 pub mod cli;
 pub mod error;
+pub mod evaluate;
 pub mod kinematics;
 pub mod output;
 pub mod plot;
+pub mod report;
 pub mod topology;
+pub mod workflow;
 
 pub use error::FlapError;

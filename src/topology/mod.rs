@@ -5,6 +5,7 @@
 //! node 2 the crank tip at unit distance); in code, `nodes[i]` is node `i+1`.
 
 pub mod geometry;
+mod mechanism;
 mod sobol_vector;
 
 pub use geometry::P2;

@@ -1,0 +1,214 @@
+//! Figures (SVG) and `report.md` of a finished workflow run.
+
+use std::fmt::Write as _;
+
+use crate::error::FlapError;
+use crate::output::RunDir;
+use crate::plot::{Drawing, Mark, Series, histogram, mechanism_drawing, xy_plot};
+use crate::workflow::{DesignRecord, WorkflowResult};
+
+fn phase_series(d: &DesignRecord, f: impl Fn(usize, &crate::evaluate::SweepHistory) -> f64) -> Vec<(f64, f64)> {
+    let Some(h) = &d.history else {
+        return Vec::new();
+    };
+    let (Some(&t0), Some(&t1)) = (h.t.first(), h.t.last()) else {
+        return Vec::new();
+    };
+    let n = h.t.len();
+    let period = (t1 - t0) * n as f64 / (n.saturating_sub(1)).max(1) as f64;
+    (0..n).map(|i| ((h.t[i] - t0) / period, f(i, h))).collect()
+}
+
+/// Writes every figure and `report.md` of `r` into `dir`.
+pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
+    let t = r.config.topology;
+    let sel = r.selected.and_then(|i| r.pareto.get(i));
+    // Pareto front with the baseline and the selected design.
+    let front: Vec<(f64, f64)> = r.pareto.iter().map(|d| (d.power_w, d.lift_n)).collect();
+    let mut series = vec![
+        Series::new("Pareto set (15 Hz)", front, Mark::Dots, 0),
+        Series::new(
+            "reconstructed baseline",
+            vec![(r.baseline.power_w, r.baseline.lift_n)],
+            Mark::Squares,
+            1,
+        ),
+    ];
+    if let Some(s) = sel {
+        series.push(Series::new("selected", vec![(s.power_w, s.lift_n)], Mark::Squares, 2));
+    }
+    if !r.pareto.is_empty() || r.baseline.power_w.is_finite() {
+        xy_plot(
+            &dir.file("pareto_front.svg"),
+            &format!("{}: mean lift vs mean power per wing", t.title()),
+            "mean power P (W)",
+            "mean lift L (N)",
+            &series,
+        )?;
+    }
+    // Power saving and torque change at equal lift across the set, with the
+    // tolerance clouds of the shortlist.
+    if !r.pareto.is_empty() {
+        let mut s = vec![Series::new(
+            "Pareto designs (nominal)",
+            r.pareto
+                .iter()
+                .map(|d| (d.power_saving_pct, d.torque_change_pct))
+                .collect(),
+            Mark::Squares,
+            0,
+        )];
+        for (k, tr) in r.shortlist.iter().enumerate() {
+            s.push(Series::new(
+                format!("tolerance cloud, design {}", tr.design),
+                tr.clouds.clone(),
+                Mark::Dots,
+                (k + 1) % 5 + 1,
+            ));
+        }
+        xy_plot(
+            &dir.file("saving_vs_torque.svg"),
+            &format!("{t}: at {} gf per wing", r.config.target_lift_gf),
+            "power saving vs baseline (%)",
+            "peak-torque change vs baseline (%)",
+            &s,
+        )?;
+        xy_plot(
+            &dir.file("singularity.svg"),
+            &format!("{t}: singular share in ±{} mm", r.config.tolerance.tolerance_mm),
+            "Pareto index (by mean power)",
+            "singular (%)",
+            &[Series::new(
+                "",
+                r.tolerance
+                    .iter()
+                    .map(|x| (x.design as f64, x.singular_pct))
+                    .collect(),
+                Mark::Dots,
+                0,
+            )],
+        )?;
+    }
+    // Sweep profiles, pitch and lift coefficient: baseline vs selected.
+    let mut sweep = vec![
+        Series::new("Ω̃ baseline", phase_series(&r.baseline, |i, h| h.sweep[i]), Mark::Line, 1),
+        Series::new("α (rad) baseline", phase_series(&r.baseline, |i, h| h.alpha[i]), Mark::Line, 4),
+    ];
+    let mut lift = vec![Series::new(
+        "C_L baseline",
+        phase_series(&r.baseline, |i, h| h.c_l[i]),
+        Mark::Line,
+        1,
+    )];
+    if let Some(s) = sel {
+        sweep.push(Series::new("Ω̃ selected", phase_series(s, |i, h| h.sweep[i]), Mark::ThickLine, 0));
+        sweep.push(Series::new("α (rad) selected", phase_series(s, |i, h| h.alpha[i]), Mark::ThickLine, 3));
+        lift.push(Series::new("C_L selected", phase_series(s, |i, h| h.c_l[i]), Mark::ThickLine, 0));
+    }
+    xy_plot(&dir.file("sweep_profiles.svg"), &format!("{t}: sweep velocity and pitch"), "t / T", "Ω̃, α", &sweep)?;
+    xy_plot(&dir.file("lift_coefficient.svg"), &format!("{t}: lift coefficient"), "t / T", "C_L", &lift)?;
+    // Mechanism drawings.
+    let mut drawings = vec![Drawing {
+        label: "reconstructed baseline".into(),
+        nodes: r.baseline.layout.iter().map(|p| (p[0], p[1])).collect(),
+        links: t.drawing_links(),
+        color: 4,
+    }];
+    if let Some(s) = sel {
+        drawings.push(Drawing {
+            label: "selected".into(),
+            nodes: s.layout.iter().map(|p| (p[0], p[1])).collect(),
+            links: t.drawing_links(),
+            color: 0,
+        });
+    }
+    mechanism_drawing(&dir.file("mechanisms.svg"), &format!("{t}: mechanisms (crank = 1)"), &drawings, None)?;
+    // Tolerance histograms of the selected design.
+    if let Some(tr) = r.selected.and_then(|i| r.tolerance.iter().find(|x| x.design == i)) {
+        let fti: Vec<f64> = tr.kinematic_cloud.iter().map(|p| p.0).collect();
+        let phi: Vec<f64> = tr.kinematic_cloud.iter().map(|p| p.1).collect();
+        if !fti.is_empty() {
+            histogram(&dir.file("tolerance_fti.svg"), &format!("{t} selected: FTI_cr in ±{} mm", tr.tolerance_mm), "FTI_cr", &fti, 15, Some(r.config.fti_min))?;
+            histogram(&dir.file("tolerance_phi0.svg"), &format!("{t} selected: φ0 in ±{} mm", tr.tolerance_mm), "φ0 (deg)", &phi, 15, Some(120.0))?;
+        }
+    }
+    dir.write_text("report.md", &markdown(r))?;
+    Ok(())
+}
+
+fn pm(m: Option<f64>, s: Option<f64>) -> String {
+    match (m, s) {
+        (Some(m), Some(s)) => format!("{m:.0} ± {s:.0}"),
+        _ => "—".into(),
+    }
+}
+
+/// The report text.
+pub fn markdown(r: &WorkflowResult) -> String {
+    let t = r.config.topology;
+    let mut s = String::new();
+    let _ = writeln!(s, "# flapmech run: topology {}\n", t.title());
+    let _ = writeln!(
+        s,
+        "Baseline: **reconstructed baseline** (the published dimensions are not available; see docs/results.md). \
+         Aerodynamics: {}. Design frequency 15 Hz; comparisons at {} gf per wing.\n",
+        match &r.config.aero {
+            crate::evaluate::AeroModel::Uvlm(c) => format!("2D UVLM, N = {}, N_t = {}, {} cycles", c.panels, c.time_divisor, c.cycles),
+            crate::evaluate::AeroModel::QuasiSteady => "quasi-steady model".into(),
+        },
+        r.config.target_lift_gf
+    );
+    let _ = writeln!(s, "Pareto set: {} designs; seeds: {}.\n", r.pareto.len(), r.seeds.len());
+    let _ = writeln!(s, "## Selected design vs tolerances (cf. paper Tab. 3)\n");
+    let _ = writeln!(s, "| tolerance (mm) | singular % | amplitude violation % | FTI violation % | P̄ decrease % | τ0 increase % |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|");
+    let sel_rows = r
+        .selected
+        .and_then(|i| r.shortlist.iter().find(|x| x.design == i))
+        .into_iter()
+        .chain(r.recheck.iter());
+    for x in sel_rows {
+        let _ = writeln!(
+            s,
+            "| ±{} | {:.0} | {:.0} | {:.0} | {} | {} |",
+            x.tolerance_mm,
+            x.singular_pct,
+            x.amplitude_violation_pct,
+            x.fti_violation_pct,
+            pm(x.saving_mean_pct, x.saving_sd_pct),
+            pm(x.torque_change_mean_pct, x.torque_change_sd_pct)
+        );
+    }
+    let _ = writeln!(s, "\n## Baseline vs selected at equal lift (cf. paper Tab. 4)\n");
+    let _ = writeln!(s, "| design | C̄_L | φ0 (deg) | f (Hz) | P̄ (W) | τ0 (kg·cm) | FTI_cr |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|");
+    let row = |s: &mut String, name: &str, d: &DesignRecord| {
+        let _ = writeln!(
+            s,
+            "| {name} | {:.2} | {:.0} | {:.1} | {:.1} | {:.1} | {:.2} |",
+            d.c_l, d.phi0_deg, d.target_frequency_hz, d.target_power_w, d.target_torque_kg_cm, d.fti_cr
+        );
+    };
+    row(&mut s, "reconstructed baseline", &r.baseline);
+    if let Some(d) = r.selected.and_then(|i| r.pareto.get(i)) {
+        row(&mut s, &format!("selected (#{})", d.index.unwrap_or(0)), d);
+    }
+    let _ = writeln!(s, "\n## Pareto set\n");
+    let _ = writeln!(s, "| # | φ0 | FTI_cr | C̄_L | L̄ 15 Hz (N) | P̄ 15 Hz (W) | f (Hz) | saving % | τ0 change % | singular % |");
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
+    for d in &r.pareto {
+        let i = d.index.unwrap_or(0);
+        let sing = r.tolerance.iter().find(|x| x.design == i).map_or("—".to_string(), |x| format!("{:.0}", x.singular_pct));
+        let _ = writeln!(
+            s,
+            "| {i} | {:.1} | {:.2} | {:.2} | {:.3} | {:.2} | {:.1} | {:.1} | {:.0} | {sing} |",
+            d.phi0_deg, d.fti_cr, d.c_l, d.lift_n, d.power_w, d.target_frequency_hz, d.power_saving_pct, d.torque_change_pct
+        );
+    }
+    let _ = writeln!(s, "\n## Stage timings\n");
+    for (name, secs) in &r.timings {
+        let _ = writeln!(s, "- {name}: {secs:.1} s");
+    }
+    let _ = writeln!(s, "\nFigures: pareto_front.svg, saving_vs_torque.svg, singularity.svg, sweep_profiles.svg, lift_coefficient.svg, mechanisms.svg, tolerance_fti.svg, tolerance_phi0.svg.");
+    s
+}

@@ -1,0 +1,102 @@
+//! The optimization problems of the workflow, as `moo_search::Problem`s.
+
+use moo_search::{EvalFailure, Evaluation, Problem};
+
+use crate::evaluate::{DesignEvaluation, Evaluator};
+use crate::topology::P2;
+
+/// Variable bounds of a topology's design vector: every coordinate inside
+/// the box's bounding rectangle.
+pub fn design_bounds(evaluator: &Evaluator) -> Vec<(f64, f64)> {
+    let region = &evaluator.config().region;
+    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+    for p in region {
+        x0 = x0.min(p[0]);
+        y0 = y0.min(p[1]);
+        x1 = x1.max(p[0]);
+        y1 = y1.max(p[1]);
+    }
+    let t = evaluator.config().topology;
+    let probe = t.design_from_layout(&vec![[0.0; 2]; t.node_count()]);
+    // Design vectors list coordinates node by node; K starts with y3 alone.
+    let mut bounds = Vec::with_capacity(probe.len());
+    let mut is_y = t == crate::topology::Topology::K;
+    for _ in 0..probe.len() {
+        bounds.push(if is_y { (y0, y1) } else { (x0, x1) });
+        is_y = !is_y;
+    }
+    bounds
+}
+
+/// Stage 2: maximize FTI_cr under the kinematic constraints (link ratio,
+/// Grashof, QRR, amplitude, box); no aerodynamics.
+#[derive(Debug, Clone)]
+pub struct SeedProblem {
+    /// The evaluator (its FTI constraint is not used here).
+    pub evaluator: Evaluator,
+    /// Variable bounds.
+    pub bounds: Vec<(f64, f64)>,
+}
+
+impl Problem for SeedProblem {
+    fn bounds(&self) -> &[(f64, f64)] {
+        &self.bounds
+    }
+    fn n_objectives(&self) -> usize {
+        1
+    }
+    fn n_constraints(&self) -> usize {
+        5
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, EvalFailure> {
+        let t = self.evaluator.config().topology;
+        let layout: Vec<P2> = t.layout_from_design(x, self.evaluator.config().crank_angle);
+        let (_, k) = self
+            .evaluator
+            .kinematics(&layout)
+            .map_err(|e| EvalFailure::new(e.to_string()))?;
+        let g = self.evaluator.constraints(&k).values;
+        Ok(Evaluation::constrained(
+            vec![-k.fti_cr],
+            vec![g[0], g[1], g[2], g[3], g[5]],
+        ))
+    }
+}
+
+/// Stage 3: minimize (−L̄, P̄) at the design frequency under all six constraints.
+#[derive(Debug, Clone)]
+pub struct ParetoProblem {
+    /// The evaluator.
+    pub evaluator: Evaluator,
+    /// Variable bounds.
+    pub bounds: Vec<(f64, f64)>,
+}
+
+impl ParetoProblem {
+    /// Full evaluation of a design (used again for the final front).
+    pub fn evaluate_design(&self, x: &[f64]) -> Result<DesignEvaluation, EvalFailure> {
+        self.evaluator
+            .evaluate(x, false)
+            .map_err(|e| EvalFailure::new(e.to_string()))
+    }
+}
+
+impl Problem for ParetoProblem {
+    fn bounds(&self) -> &[(f64, f64)] {
+        &self.bounds
+    }
+    fn n_objectives(&self) -> usize {
+        2
+    }
+    fn n_constraints(&self) -> usize {
+        6
+    }
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, EvalFailure> {
+        let d = self.evaluate_design(x)?;
+        let g = d.constraints.values.to_vec();
+        Ok(match d.aero {
+            Some(a) => Evaluation::constrained(vec![-a.summary.mean_lift, a.summary.mean_power], g),
+            None => Evaluation::infeasible(g),
+        })
+    }
+}

@@ -1,0 +1,351 @@
+//! Stage 5–6: tolerance analysis of designs and the robust-selection rule.
+
+use linkage_fem::Outcome as FemOutcome;
+use serde::{Deserialize, Serialize};
+use tolerance::{Component, Outcome, ReportOptions, RobustnessStudy, Sampler, ToleranceBand};
+
+use crate::error::FlapError;
+use crate::evaluate::Evaluator;
+use crate::topology::P2;
+
+/// What is known about the reference (baseline) design at the target lift.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Reference {
+    /// Mean power at the target lift, W.
+    pub power: f64,
+    /// Peak input torque at the target lift, N·m.
+    pub peak_torque: f64,
+    /// Target lift per wing, N.
+    pub target_lift: f64,
+}
+
+/// Robustness of one design in one tolerance band.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ToleranceRecord {
+    /// Index of the design in the Pareto set (or `usize::MAX` for the baseline).
+    pub design: usize,
+    /// Tolerance ± in mm (crank = `crank_mm`).
+    pub tolerance_mm: f64,
+    /// Samples drawn.
+    pub samples: usize,
+    /// Singular share (FEM singular or not assemblable), %.
+    pub singular_pct: f64,
+    /// Defective share (output reverses more than twice), % of all samples.
+    pub defective_pct: f64,
+    /// Non-singular samples violating the amplitude constraint, %.
+    pub amplitude_violation_pct: f64,
+    /// Non-singular samples violating FTI_cr ≥ FTI_min, %.
+    pub fti_violation_pct: f64,
+    /// Non-singular samples outside the QRR band, %.
+    pub qrr_violation_pct: f64,
+    /// Non-singular samples violating Grashof (with offset), %.
+    pub grashof_violation_pct: f64,
+    /// Mean and standard deviation of FTI_cr over non-singular samples.
+    pub fti_mean: f64,
+    /// Standard deviation of FTI_cr.
+    pub fti_sd: f64,
+    /// Mean φ0 over non-singular samples, degrees.
+    pub phi0_mean_deg: f64,
+    /// Standard deviation of φ0, degrees.
+    pub phi0_sd_deg: f64,
+    /// Mean and standard deviation of the power saving vs the reference at
+    /// the target lift, % (only when the aerodynamics were run).
+    pub saving_mean_pct: Option<f64>,
+    /// Standard deviation of the power saving, %.
+    pub saving_sd_pct: Option<f64>,
+    /// Mean peak-torque change vs the reference at the target lift, %.
+    pub torque_change_mean_pct: Option<f64>,
+    /// Standard deviation of the torque change, %.
+    pub torque_change_sd_pct: Option<f64>,
+    /// Per-sample (power saving %, torque change %) of the non-singular samples.
+    pub clouds: Vec<(f64, f64)>,
+    /// Per-sample (FTI_cr, φ0 deg) of the non-singular samples.
+    pub kinematic_cloud: Vec<(f64, f64)>,
+}
+
+/// Settings of a tolerance study.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ToleranceSettings {
+    /// ± tolerance, mm.
+    pub tolerance_mm: f64,
+    /// Crank length, mm (the paper's 10 mm).
+    pub crank_mm: f64,
+    /// Samples (the paper's 100; 128 keeps the Sobol balance properties).
+    pub samples: usize,
+}
+
+/// Runs the tolerance study of the design with layout `nominal`; with
+/// `reference`, the non-singular samples also run the aerodynamics.
+pub fn tolerance_study(
+    evaluator: &Evaluator,
+    design: usize,
+    nominal: &[P2],
+    settings: ToleranceSettings,
+    reference: Option<Reference>,
+) -> Result<ToleranceRecord, FlapError> {
+    let topo = evaluator.config().topology;
+    let t = settings.tolerance_mm / settings.crank_mm;
+    let v = topo.tolerance_vector(nominal);
+    let w = topo.tolerance_half_widths(nominal, t);
+    let names = topo.tolerance_names();
+    let comps: Vec<Component> = names
+        .iter()
+        .zip(v.iter().zip(&w))
+        .map(|(n, (&x, &h))| {
+            if n.starts_with("ang") {
+                Component::angle(*n, x, h)
+            } else {
+                Component::length(*n, x, h)
+            }
+        })
+        .collect();
+    let band = ToleranceBand::new(comps).map_err(|e| FlapError::Evaluation(e.to_string()))?;
+    let run = RobustnessStudy::new(band)
+        .samples(settings.samples)
+        .sampler(Sampler::sobol())
+        .run(|x| {
+            let Ok(layout) = topo.layout_from_tolerance_vector(x, nominal) else {
+                return Outcome::failed("singular");
+            };
+            let Ok((cycle, k)) = evaluator.kinematics(&layout) else {
+                return Outcome::failed("singular");
+            };
+            match k.outcome {
+                FemOutcome::Singular { .. } | FemOutcome::CannotAssemble => {
+                    return Outcome::failed("singular");
+                }
+                _ => {}
+            }
+            let defective = matches!(k.outcome, FemOutcome::Defective { .. });
+            let g = evaluator.constraints(&k).values;
+            let mut out = Outcome::ok()
+                .constraint("defective", !defective)
+                .constraint("amplitude", g[3] <= 0.0)
+                .constraint("fti", g[4] <= 0.0)
+                .constraint("qrr", g[2] <= 0.0)
+                .constraint("grashof", g[1] <= 0.0)
+                .metric("fti_cr", k.fti_cr)
+                .metric("phi0_deg", k.phi0.to_degrees());
+            if let (Some(r), false) = (reference, defective) {
+                if let Ok(a) = evaluator.aero(&cycle, k.phi0) {
+                    if let Ok(op) = a.summary.at_lift(r.target_lift) {
+                        out = out
+                            .metric("power_saving_pct", 100.0 * (1.0 - op.mean_power / r.power))
+                            .metric(
+                                "torque_change_pct",
+                                100.0 * (op.peak_input_torque / r.peak_torque - 1.0),
+                            );
+                    }
+                }
+            }
+            out
+        })
+        .map_err(|e| FlapError::Evaluation(e.to_string()))?;
+    let report = run
+        .report(&ReportOptions::default())
+        .map_err(|e| FlapError::Evaluation(e.to_string()))?;
+    let pct = |s: f64| 100.0 * s;
+    let viol = |n: &str| report.violation_share(n).map(pct).unwrap_or(0.0);
+    let m = |n: &str| report.metric(n).filter(|s| s.count > 0);
+    let outcomes = &run.outcomes;
+    let mut clouds = Vec::new();
+    let mut kinematic_cloud = Vec::new();
+    for o in outcomes {
+        if let (Some(f), Some(p)) = (o.metric_value("fti_cr"), o.metric_value("phi0_deg")) {
+            kinematic_cloud.push((f, p));
+        }
+        if let (Some(s), Some(tq)) = (
+            o.metric_value("power_saving_pct"),
+            o.metric_value("torque_change_pct"),
+        ) {
+            clouds.push((s, tq));
+        }
+    }
+    let defective_pct = {
+        let nonsing = outcomes.iter().filter(|o| !o.is_failed()).count() as f64;
+        viol("defective") * nonsing / settings.samples.max(1) as f64
+    };
+    Ok(ToleranceRecord {
+        design,
+        tolerance_mm: settings.tolerance_mm,
+        samples: settings.samples,
+        singular_pct: pct(report.failure_share("singular")),
+        defective_pct,
+        amplitude_violation_pct: viol("amplitude"),
+        fti_violation_pct: viol("fti"),
+        qrr_violation_pct: viol("qrr"),
+        grashof_violation_pct: viol("grashof"),
+        fti_mean: m("fti_cr").map_or(f64::NAN, |s| s.mean),
+        fti_sd: m("fti_cr").map_or(f64::NAN, |s| s.std_dev),
+        phi0_mean_deg: m("phi0_deg").map_or(f64::NAN, |s| s.mean),
+        phi0_sd_deg: m("phi0_deg").map_or(f64::NAN, |s| s.std_dev),
+        saving_mean_pct: m("power_saving_pct").map(|s| s.mean),
+        saving_sd_pct: m("power_saving_pct").map(|s| s.std_dev),
+        torque_change_mean_pct: m("torque_change_pct").map(|s| s.mean),
+        torque_change_sd_pct: m("torque_change_pct").map(|s| s.std_dev),
+        clouds,
+        kinematic_cloud,
+    })
+}
+
+/// The robust-selection rule (documented in docs/conventions.md).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SelectionRule {
+    /// Keep at least this many designs after the singularity cut.
+    pub min_keep: usize,
+    /// Singularity cut-off: keep designs whose singular share is at most
+    /// this quantile of the front's singular shares.
+    pub singular_quantile: f64,
+    /// Discard designs whose mean FTI_cr is more than this below FTI_min.
+    pub fti_slack: f64,
+    /// Discard designs whose mean φ0 is more than this below φ_min (degrees).
+    pub phi0_slack_deg: f64,
+    /// How many survivors get the aerodynamic tolerance study.
+    pub shortlist: usize,
+    /// Weight of the torque increase against the power saving in the final score.
+    pub torque_weight: f64,
+}
+
+impl Default for SelectionRule {
+    fn default() -> Self {
+        Self {
+            min_keep: 5,
+            singular_quantile: 1.0 / 3.0,
+            fti_slack: 0.05,
+            phi0_slack_deg: 2.0,
+            shortlist: 3,
+            torque_weight: 0.1,
+        }
+    }
+}
+
+impl SelectionRule {
+    /// Steps 1–2 of the rule: the singularity cut, then the FTI and φ0 means.
+    /// `savings[i]` is design i's nominal power saving (%), used to order the
+    /// shortlist. Returns the shortlisted design indices, best saving first.
+    pub fn shortlist(
+        &self,
+        records: &[ToleranceRecord],
+        savings: &[f64],
+        fti_min: f64,
+        phi_min_deg: f64,
+    ) -> Vec<usize> {
+        if records.is_empty() {
+            return Vec::new();
+        }
+        let mut sing: Vec<f64> = records.iter().map(|r| r.singular_pct).collect();
+        sing.sort_by(f64::total_cmp);
+        let q = ((sing.len() - 1) as f64 * self.singular_quantile).round() as usize;
+        let cut = sing[q];
+        let mut by_sing: Vec<&ToleranceRecord> = records.iter().collect();
+        by_sing.sort_by(|a, b| a.singular_pct.total_cmp(&b.singular_pct));
+        let mut kept: Vec<&ToleranceRecord> = by_sing
+            .iter()
+            .copied()
+            .filter(|r| r.singular_pct <= cut)
+            .collect();
+        if kept.len() < self.min_keep {
+            kept = by_sing.iter().copied().take(self.min_keep).collect();
+        }
+        let ok = |r: &&ToleranceRecord| {
+            r.fti_mean >= fti_min - self.fti_slack && r.phi0_mean_deg >= phi_min_deg - self.phi0_slack_deg
+        };
+        let mut good: Vec<&ToleranceRecord> = kept.iter().copied().filter(ok).collect();
+        if good.is_empty() {
+            // Nothing passes: keep the ones closest to the limits.
+            let mut k = kept.clone();
+            k.sort_by(|a, b| {
+                let s = |r: &ToleranceRecord| {
+                    (r.fti_mean - fti_min).min(0.0) + (r.phi0_mean_deg - phi_min_deg).min(0.0) / 10.0
+                };
+                s(b).total_cmp(&s(a))
+            });
+            good = k.into_iter().take(self.shortlist.max(1)).collect();
+        }
+        let saving = |r: &ToleranceRecord| savings.get(r.design).copied().unwrap_or(f64::NEG_INFINITY);
+        good.sort_by(|a, b| saving(b).total_cmp(&saving(a)));
+        good.iter().take(self.shortlist.max(1)).map(|r| r.design).collect()
+    }
+
+    /// Step 3: the score of a shortlisted design from its aerodynamic
+    /// tolerance study: (mean − sd) of the power saving minus `torque_weight`
+    /// times (mean + sd) of any torque increase. Higher is better.
+    pub fn score(&self, r: &ToleranceRecord) -> f64 {
+        match (
+            r.saving_mean_pct,
+            r.saving_sd_pct,
+            r.torque_change_mean_pct,
+            r.torque_change_sd_pct,
+        ) {
+            (Some(sm), Some(ss), Some(tm), Some(ts)) => {
+                sm - ss - self.torque_weight * (tm + ts).max(0.0)
+            }
+            _ => f64::NEG_INFINITY,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rec(design: usize, sing: f64, fti: f64, phi0: f64) -> ToleranceRecord {
+        ToleranceRecord {
+            design,
+            tolerance_mm: 0.5,
+            samples: 100,
+            singular_pct: sing,
+            defective_pct: 0.0,
+            amplitude_violation_pct: 0.0,
+            fti_violation_pct: 0.0,
+            qrr_violation_pct: 0.0,
+            grashof_violation_pct: 0.0,
+            fti_mean: fti,
+            fti_sd: 0.0,
+            phi0_mean_deg: phi0,
+            phi0_sd_deg: 0.0,
+            saving_mean_pct: None,
+            saving_sd_pct: None,
+            torque_change_mean_pct: None,
+            torque_change_sd_pct: None,
+            clouds: vec![],
+            kinematic_cloud: vec![],
+        }
+    }
+
+    #[test]
+    fn shortlist_applies_the_cuts_in_order() {
+        let rule = SelectionRule {
+            min_keep: 3,
+            shortlist: 2,
+            ..SelectionRule::default()
+        };
+        // Six designs; the singular tercile keeps 0, 1, 2 (≤ 10 %).
+        let recs = vec![
+            rec(0, 0.0, 0.70, 125.0),
+            rec(1, 5.0, 0.50, 125.0), // FTI mean far below 0.65: out
+            rec(2, 10.0, 0.66, 130.0),
+            rec(3, 40.0, 0.80, 140.0),
+            rec(4, 50.0, 0.80, 140.0),
+            rec(5, 60.0, 0.80, 140.0),
+        ];
+        let savings = [10.0, 50.0, 20.0, 90.0, 90.0, 90.0];
+        let s = rule.shortlist(&recs, &savings, 0.65, 120.0);
+        assert_eq!(s, vec![2, 0]);
+    }
+
+    #[test]
+    fn score_prefers_saving_and_penalizes_torque() {
+        let rule = SelectionRule::default();
+        let mut a = rec(0, 0.0, 0.7, 125.0);
+        a.saving_mean_pct = Some(30.0);
+        a.saving_sd_pct = Some(3.0);
+        a.torque_change_mean_pct = Some(50.0);
+        a.torque_change_sd_pct = Some(10.0);
+        let mut b = a.clone();
+        b.torque_change_mean_pct = Some(-10.0);
+        assert!((rule.score(&a) - (27.0 - 6.0)).abs() < 1e-12);
+        assert!((rule.score(&b) - 27.0).abs() < 1e-12);
+        assert!(rule.score(&rec(0, 0.0, 0.7, 125.0)).is_infinite());
+    }
+}
