@@ -19,12 +19,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut ranking = Vec::new();
     for t in Topology::ALL {
         let config = if args.quick {
-            WorkflowConfig::quick(t)
+            WorkflowConfig::quick()
         } else {
-            WorkflowConfig::paper(t)
+            WorkflowConfig::paper()
         };
         let dir = RunDir::create(root.file(t.label()))?;
-        let r = run(&config, &dir)?;
+        let r = run(t, &config, &dir)?;
         write_report(&dir, &r)?;
         let sel = r
             .selected

@@ -90,13 +90,13 @@ pub fn run_topology_example(
 ) -> Result<crate::workflow::WorkflowResult, FlapError> {
     let args = RunArgs::from_env(name)?;
     let config = if args.quick {
-        crate::workflow::WorkflowConfig::quick(topology)
+        crate::workflow::WorkflowConfig::quick()
     } else {
-        crate::workflow::WorkflowConfig::paper(topology)
+        crate::workflow::WorkflowConfig::paper()
     };
     let dir = crate::output::RunDir::create(&args.out)?;
     let start = std::time::Instant::now();
-    let result = crate::workflow::run(&config, &dir)?;
+    let result = crate::workflow::run(topology, &config, &dir)?;
     crate::report::write_report(&dir, &result)?;
     println!("{}", crate::report::markdown(&result));
     println!(

@@ -8,8 +8,11 @@ use uvlm2d::{FruitFlyPitch, Hover, PitchProfile, PitchRotation, SampledSweep, So
 use wing_power::quasi_steady::{PitchSweepSamples, QuasiSteadyModel};
 use wing_power::{CycleSamples, CycleSummary, Flapping, WingModel};
 
-use crate::baseline::{CRANK_ANGLE, GRASHOF_OFFSET, constrained_lengths, grashof_violation};
+use std::sync::Arc;
+
+use crate::baseline::GRASHOF_OFFSET;
 use crate::error::FlapError;
+use crate::space::DesignSpace;
 use crate::topology::{P2, Topology};
 
 /// Which aerodynamic model turns the sweep into force coefficients.
@@ -27,10 +30,6 @@ pub const CONSTRAINT_NAMES: [&str; 6] = ["link_ratio", "grashof", "qrr", "amplit
 /// Everything the evaluator needs besides the design.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct EvaluatorConfig {
-    /// The topology.
-    pub topology: Topology,
-    /// Initial crank angle (rad).
-    pub crank_angle: f64,
     /// FEM options (crank steps M, stiffnesses, limits).
     pub sim: SimOptions,
     /// Design frequency (Hz); the paper's 15 Hz.
@@ -56,15 +55,18 @@ pub struct EvaluatorConfig {
 impl EvaluatorConfig {
     /// The paper's settings for `topology`, with the box `region`.
     pub fn paper(topology: Topology, region: Vec<P2>) -> Self {
+        Self::with_r_max(topology.r_max(), region)
+    }
+
+    /// The paper's settings with a given r_max and box.
+    pub fn with_r_max(r_max: f64, region: Vec<P2>) -> Self {
         Self {
-            topology,
-            crank_angle: CRANK_ANGLE,
             sim: SimOptions::default(),
             frequency: 15.0,
             phi_min: 120f64.to_radians(),
             fti_min: 0.65,
             qrr_band: 0.01,
-            r_max: topology.r_max(),
+            r_max,
             region,
             aero: AeroModel::Uvlm(SolverConfig::default()),
             pitch: PitchRotation::Symmetric,
@@ -157,12 +159,18 @@ pub struct DesignEvaluation {
 /// The evaluator: cheap to clone, `Sync`, pure function of the design.
 #[derive(Debug, Clone)]
 pub struct Evaluator {
+    space: Arc<dyn DesignSpace>,
     config: EvaluatorConfig,
 }
 
 impl Evaluator {
-    /// Checks and wraps a configuration.
-    pub fn new(config: EvaluatorConfig) -> Result<Self, FlapError> {
+    /// An evaluator for one of the paper's topologies.
+    pub fn new(topology: Topology, config: EvaluatorConfig) -> Result<Self, FlapError> {
+        Self::for_space(Arc::new(topology), config)
+    }
+
+    /// An evaluator for any design space (e.g. a user-defined topology).
+    pub fn for_space(space: Arc<dyn DesignSpace>, config: EvaluatorConfig) -> Result<Self, FlapError> {
         if !(config.frequency.is_finite() && config.frequency > 0.0) {
             return Err(FlapError::Config(format!(
                 "frequency must be positive, got {}",
@@ -172,7 +180,7 @@ impl Evaluator {
         if config.region.len() < 3 {
             return Err(FlapError::Config("the box needs at least 3 vertices".into()));
         }
-        Ok(Self { config })
+        Ok(Self { space, config })
     }
 
     /// The configuration.
@@ -180,15 +188,29 @@ impl Evaluator {
         &self.config
     }
 
+    /// The design space.
+    pub fn space(&self) -> &Arc<dyn DesignSpace> {
+        &self.space
+    }
+
     /// Simulates a layout and summarizes its kinematics.
     pub fn kinematics(&self, layout: &[P2]) -> Result<(Cycle, Kinematics), FlapError> {
-        let t = self.config.topology;
-        let lengths = constrained_lengths(t, layout);
+        let mech = self.space.mechanism(layout)?;
+        let lengths = self.space.lengths(layout);
+        self.kinematics_of(&mech, &lengths, self.space.grashof(layout))
+    }
+
+    /// Simulates a mechanism whose link-ratio lengths and Grashof violation
+    /// are already known (tolerance samples).
+    pub fn kinematics_of(
+        &self,
+        mech: &linkage_fem::Mechanism,
+        lengths: &[f64],
+        grashof: f64,
+    ) -> Result<(Cycle, Kinematics), FlapError> {
         let ratio_max = lengths.iter().copied().fold(0.0, f64::max);
         let ratio_min = lengths.iter().copied().fold(f64::INFINITY, f64::min);
-        let grashof = grashof_violation(t, layout);
-        let mech = t.mechanism(layout)?;
-        let cycle = simulate(&mech, &self.config.sim)?;
+        let cycle = simulate(mech, &self.config.sim)?;
         let ok = matches!(cycle.outcome, Outcome::Ok | Outcome::Defective { .. });
         let phi0 = if ok { cycle.amplitude().unwrap_or(0.0) } else { 0.0 };
         let fti_cr = if cycle.outcome.is_ok() {
@@ -338,18 +360,15 @@ impl Evaluator {
 
     /// Evaluates a design vector (see [`Topology::layout_from_design`]).
     pub fn evaluate(&self, x: &[f64], force_aero: bool) -> Result<DesignEvaluation, FlapError> {
-        if x.len() != self.config.topology.design_len() || x.iter().any(|v| !v.is_finite()) {
+        let n = self.space.design_len();
+        if x.len() != n || x.iter().any(|v| !v.is_finite()) {
             return Err(FlapError::Config(format!(
-                "design vector of {} needs {} finite values, got {}",
-                self.config.topology,
-                self.config.topology.design_len(),
+                "design vector of {} needs {n} finite values, got {}",
+                self.space.label(),
                 x.len()
             )));
         }
-        let layout = self
-            .config
-            .topology
-            .layout_from_design(x, self.config.crank_angle);
+        let layout = self.space.layout_from_design(x);
         self.evaluate_layout(&layout, force_aero)
     }
 }

@@ -11,12 +11,14 @@ pub use wing_power;
 
 pub mod baseline;
 pub mod cli;
+pub mod custom;
 pub mod error;
 pub mod evaluate;
 pub mod kinematics;
 pub mod output;
 pub mod plot;
 pub mod report;
+pub mod space;
 pub mod topology;
 pub mod workflow;
 

@@ -21,14 +21,14 @@ fn phase_series(d: &DesignRecord, f: impl Fn(usize, &crate::evaluate::SweepHisto
 
 /// Writes every figure and `report.md` of `r` into `dir`.
 pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
-    let t = r.config.topology;
+    let t = &r.label;
     let sel = r.selected.and_then(|i| r.pareto.get(i));
     // Pareto front with the baseline and the selected design.
     let front: Vec<(f64, f64)> = r.pareto.iter().map(|d| (d.power_w, d.lift_n)).collect();
     let mut series = vec![
         Series::new("Pareto set (15 Hz)", front, Mark::Dots, 0),
         Series::new(
-            "reconstructed baseline",
+            r.baseline_label.clone(),
             vec![(r.baseline.power_w, r.baseline.lift_n)],
             Mark::Squares,
             1,
@@ -40,7 +40,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     if !r.pareto.is_empty() || r.baseline.power_w.is_finite() {
         xy_plot(
             &dir.file("pareto_front.svg"),
-            &format!("{}: mean lift vs mean power per wing", t.title()),
+            &format!("{}: mean lift vs mean power per wing", r.title),
             "mean power P (W)",
             "mean lift L (N)",
             &series,
@@ -109,16 +109,16 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     xy_plot(&dir.file("lift_coefficient.svg"), &format!("{t}: lift coefficient"), "t / T", "C_L", &lift)?;
     // Mechanism drawings.
     let mut drawings = vec![Drawing {
-        label: "reconstructed baseline".into(),
+        label: r.baseline_label.clone(),
         nodes: r.baseline.layout.iter().map(|p| (p[0], p[1])).collect(),
-        links: t.drawing_links(),
+        links: r.drawing_links.clone(),
         color: 4,
     }];
     if let Some(s) = sel {
         drawings.push(Drawing {
             label: "selected".into(),
             nodes: s.layout.iter().map(|p| (p[0], p[1])).collect(),
-            links: t.drawing_links(),
+            links: r.drawing_links.clone(),
             color: 0,
         });
     }
@@ -145,13 +145,17 @@ fn pm(m: Option<f64>, s: Option<f64>) -> String {
 
 /// The report text.
 pub fn markdown(r: &WorkflowResult) -> String {
-    let t = r.config.topology;
     let mut s = String::new();
-    let _ = writeln!(s, "# flapmech run: topology {}\n", t.title());
+    let _ = writeln!(s, "# flapmech run: topology {}\n", r.title);
     let _ = writeln!(
         s,
-        "Baseline: **reconstructed baseline** (the published dimensions are not available; see docs/results.md). \
-         Aerodynamics: {}. Design frequency 15 Hz; comparisons at {} gf per wing.\n",
+        "Baseline: **{}**{}. Aerodynamics: {}. Design frequency 15 Hz; comparisons at {} gf per wing.\n",
+        r.baseline_label,
+        if r.baseline_label == "reconstructed baseline" {
+            " (the published dimensions are not available; see docs/results.md)"
+        } else {
+            ""
+        },
         match &r.config.aero {
             crate::evaluate::AeroModel::Uvlm(c) => format!("2D UVLM, N = {}, N_t = {}, {} cycles", c.panels, c.time_divisor, c.cycles),
             crate::evaluate::AeroModel::QuasiSteady => "quasi-steady model".into(),
@@ -189,7 +193,7 @@ pub fn markdown(r: &WorkflowResult) -> String {
             d.c_l, d.phi0_deg, d.target_frequency_hz, d.target_power_w, d.target_torque_kg_cm, d.fti_cr
         );
     };
-    row(&mut s, "reconstructed baseline", &r.baseline);
+    row(&mut s, &r.baseline_label, &r.baseline);
     if let Some(d) = r.selected.and_then(|i| r.pareto.get(i)) {
         row(&mut s, &format!("selected (#{})", d.index.unwrap_or(0)), d);
     }

@@ -25,7 +25,7 @@ fn mean_lift_coefficient_is_nearly_frequency_independent() {
     for f in [10.0, 15.0, 20.0] {
         let mut cfg = EvaluatorConfig::paper(Topology::D, b.region());
         cfg.frequency = f;
-        let ev = Evaluator::new(cfg).unwrap();
+        let ev = Evaluator::new(Topology::D, cfg).unwrap();
         let d = ev.evaluate_layout(&b.layout, true).unwrap();
         cl.push(d.aero.unwrap().summary.mean_lift_coefficient);
     }
@@ -38,9 +38,9 @@ fn mean_lift_coefficient_is_nearly_frequency_independent() {
 #[test]
 fn quick_workflow_beats_the_baseline_and_writes_its_files() {
     let dir = RunDir::create(tmp("d")).unwrap();
-    let mut cfg = WorkflowConfig::quick(Topology::D);
+    let mut cfg = WorkflowConfig::quick();
     cfg.progress = false;
-    let r = run(&cfg, &dir).unwrap();
+    let r = run(Topology::D, &cfg, &dir).unwrap();
     write_report(&dir, &r).unwrap();
     assert!(!r.pareto.is_empty(), "no feasible Pareto design");
     let best = r
@@ -64,7 +64,7 @@ fn quick_workflow_beats_the_baseline_and_writes_its_files() {
         assert!(dir.file(f).exists(), "missing {f}");
     }
     // Resuming a finished run redoes nothing and gives the same result.
-    let again = run(&cfg, &dir).unwrap();
+    let again = run(Topology::D, &cfg, &dir).unwrap();
     assert_eq!(again.pareto, r.pareto);
     assert_eq!(again.selected, r.selected);
     let _ = std::fs::remove_dir_all(dir.path());
@@ -74,9 +74,9 @@ fn quick_workflow_beats_the_baseline_and_writes_its_files() {
 fn quick_workflow_runs_for_k_and_c() {
     for t in [Topology::K, Topology::C] {
         let dir = RunDir::create(tmp(t.label())).unwrap();
-        let mut cfg = WorkflowConfig::quick(t);
+        let mut cfg = WorkflowConfig::quick();
         cfg.progress = false;
-        let r = run(&cfg, &dir).unwrap();
+        let r = run(t, &cfg, &dir).unwrap();
         write_report(&dir, &r).unwrap();
         assert!(dir.file("report.md").exists());
         assert!(r.baseline.lift_n > 0.0 && r.baseline.power_w > 0.0);

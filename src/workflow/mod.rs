@@ -32,6 +32,9 @@ use crate::baseline::Baseline;
 use crate::error::FlapError;
 use crate::evaluate::{AeroModel, DesignEvaluation, Evaluator, EvaluatorConfig};
 use crate::output::RunDir;
+use std::sync::Arc;
+
+use crate::space::DesignSpace;
 use crate::topology::{P2, Topology};
 pub use problems::{ParetoProblem, SeedProblem, design_bounds};
 pub use robust::{Reference, SelectionRule, ToleranceRecord, ToleranceSettings, tolerance_study};
@@ -39,8 +42,6 @@ pub use robust::{Reference, SelectionRule, ToleranceRecord, ToleranceSettings, t
 /// Settings of a workflow run.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct WorkflowConfig {
-    /// The topology.
-    pub topology: Topology,
     /// Aerodynamic model used everywhere.
     pub aero: AeroModel,
     /// Seed of every random choice.
@@ -69,9 +70,8 @@ pub struct WorkflowConfig {
 
 impl WorkflowConfig {
     /// The paper's settings, with budgets sized for a two-core machine.
-    pub fn paper(topology: Topology) -> Self {
+    pub fn paper() -> Self {
         Self {
-            topology,
             aero: AeroModel::Uvlm(SolverConfig::default()),
             seed: 2026,
             seed_runs: 3,
@@ -92,8 +92,8 @@ impl WorkflowConfig {
     }
 
     /// The same code path with small budgets and a coarse UVLM: a smoke run.
-    pub fn quick(topology: Topology) -> Self {
-        let mut c = Self::paper(topology);
+    pub fn quick() -> Self {
+        let mut c = Self::paper();
         c.aero = AeroModel::Uvlm(
             SolverConfig::default()
                 .with_panels(8)
@@ -198,6 +198,14 @@ fn record(
 /// Everything a finished run produced.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct WorkflowResult {
+    /// Short label of the design space (e.g. "D").
+    pub label: String,
+    /// Its long title.
+    pub title: String,
+    /// Node pairs to draw.
+    pub drawing_links: Vec<(usize, usize)>,
+    /// What the baseline is ("reconstructed baseline", "reference design").
+    pub baseline_label: String,
     /// The settings.
     pub config: WorkflowConfig,
     /// The reconstructed baseline.
@@ -232,24 +240,28 @@ fn bar(show: bool, len: u64, what: &str) -> ProgressBar {
     pb
 }
 
-/// Runs (or resumes) the whole workflow for `config` in `dir`, starting
-/// from the shipped reconstructed baseline.
-pub fn run(config: &WorkflowConfig, dir: &RunDir) -> Result<WorkflowResult, FlapError> {
-    run_from(config, &Baseline::shipped(config.topology), dir)
-}
-
-/// Runs (or resumes) the workflow from a given baseline.
-pub fn run_from(
+/// Runs (or resumes) the whole workflow for one of the paper's topologies,
+/// starting from its shipped reconstructed baseline.
+pub fn run(
+    topology: Topology,
     config: &WorkflowConfig,
-    baseline: &Baseline,
     dir: &RunDir,
 ) -> Result<WorkflowResult, FlapError> {
-    if baseline.topology != config.topology {
-        return Err(FlapError::Config(format!(
-            "baseline is topology {}, the run is {}",
-            baseline.topology, config.topology
-        )));
-    }
+    let b = Baseline::shipped(topology);
+    run_space(Arc::new(topology), &b.label, &b.layout, b.region(), config, dir)
+}
+
+/// Runs (or resumes) the workflow for any design space, from the layout of
+/// a reference design (the baseline every saving is measured against,
+/// described by `baseline_label` in reports) and a box `region`.
+pub fn run_space(
+    space: Arc<dyn DesignSpace>,
+    baseline_label: &str,
+    baseline_layout: &[P2],
+    region: Vec<P2>,
+    config: &WorkflowConfig,
+    dir: &RunDir,
+) -> Result<WorkflowResult, FlapError> {
     dir.write_json("config.json", config)?;
     let mut timings = Vec::new();
     let mut clock = std::time::Instant::now();
@@ -257,20 +269,18 @@ pub fn run_from(
         timings.push((name.to_string(), clock.elapsed().as_secs_f64()));
         clock = std::time::Instant::now();
     };
-    let topo = config.topology;
     let target_lift = units::gram_force_to_newtons(config.target_lift_gf);
-    let mut ecfg = EvaluatorConfig::paper(topo, baseline.region());
-    ecfg.crank_angle = baseline.crank_angle;
+    let mut ecfg = EvaluatorConfig::with_r_max(space.r_max(), region);
     ecfg.aero = config.aero.clone();
     ecfg.fti_min = config.fti_min;
-    let evaluator = Evaluator::new(ecfg)?;
+    let evaluator = Evaluator::for_space(space.clone(), ecfg)?;
 
     // 1. Baseline.
     let base: DesignRecord = match dir.read_json("baseline.json")? {
         Some(b) => b,
         None => {
-            let d = evaluator.evaluate_layout(&baseline.layout, true)?;
-            let x = topo.design_from_layout(&baseline.layout);
+            let d = evaluator.evaluate_layout(baseline_layout, true)?;
+            let x = space.design_from_layout(baseline_layout);
             let r = record(None, x, &d, target_lift, None)?;
             dir.write_json("baseline.json", &r)?;
             r
@@ -462,6 +472,10 @@ pub fn run_from(
     };
     lap("recheck", &mut timings);
     let result = WorkflowResult {
+        label: space.label(),
+        title: space.title(),
+        drawing_links: space.drawing_links(),
+        baseline_label: baseline_label.to_string(),
         config: config.clone(),
         baseline: base,
         seeds,

@@ -16,16 +16,22 @@ pub fn design_bounds(evaluator: &Evaluator) -> Vec<(f64, f64)> {
         x1 = x1.max(p[0]);
         y1 = y1.max(p[1]);
     }
-    let t = evaluator.config().topology;
-    let probe = t.design_from_layout(&vec![[0.0; 2]; t.node_count()]);
-    // Design vectors list coordinates node by node; K starts with y3 alone.
-    let mut bounds = Vec::with_capacity(probe.len());
-    let mut is_y = t == crate::topology::Topology::K;
-    for _ in 0..probe.len() {
-        bounds.push(if is_y { (y0, y1) } else { (x0, x1) });
-        is_y = !is_y;
-    }
-    bounds
+    // Tell x from y components by probing the layout map with a unit shift.
+    let space = evaluator.space();
+    let n = space.design_len();
+    let zero = space.layout_from_design(&vec![0.0; n]);
+    (0..n)
+        .map(|i| {
+            let mut e = vec![0.0; n];
+            e[i] = 1.0;
+            let moved = space.layout_from_design(&e);
+            let is_y = moved
+                .iter()
+                .zip(&zero)
+                .any(|(a, b)| (a[1] - b[1]).abs() > 0.5);
+            if is_y { (y0, y1) } else { (x0, x1) }
+        })
+        .collect()
 }
 
 /// Stage 2: maximize FTI_cr under the kinematic constraints (link ratio,
@@ -49,8 +55,7 @@ impl Problem for SeedProblem {
         5
     }
     fn evaluate(&self, x: &[f64]) -> Result<Evaluation, EvalFailure> {
-        let t = self.evaluator.config().topology;
-        let layout: Vec<P2> = t.layout_from_design(x, self.evaluator.config().crank_angle);
+        let layout: Vec<P2> = self.evaluator.space().layout_from_design(x);
         let (_, k) = self
             .evaluator
             .kinematics(&layout)

@@ -83,19 +83,19 @@ pub fn tolerance_study(
     settings: ToleranceSettings,
     reference: Option<Reference>,
 ) -> Result<ToleranceRecord, FlapError> {
-    let topo = evaluator.config().topology;
+    let space = evaluator.space();
     let t = settings.tolerance_mm / settings.crank_mm;
-    let v = topo.tolerance_vector(nominal);
-    let w = topo.tolerance_half_widths(nominal, t);
-    let names = topo.tolerance_names();
+    let v = space.tolerance_vector(nominal);
+    let w = space.tolerance_half_widths(nominal, t);
+    let names = space.tolerance_names(nominal);
     let comps: Vec<Component> = names
         .iter()
         .zip(v.iter().zip(&w))
         .map(|(n, (&x, &h))| {
             if n.starts_with("ang") {
-                Component::angle(*n, x, h)
+                Component::angle(n.as_str(), x, h)
             } else {
-                Component::length(*n, x, h)
+                Component::length(n.as_str(), x, h)
             }
         })
         .collect();
@@ -104,10 +104,10 @@ pub fn tolerance_study(
         .samples(settings.samples)
         .sampler(Sampler::sobol())
         .run(|x| {
-            let Ok(layout) = topo.layout_from_tolerance_vector(x, nominal) else {
+            let Ok(p) = space.perturbed(x, nominal) else {
                 return Outcome::failed("singular");
             };
-            let Ok((cycle, k)) = evaluator.kinematics(&layout) else {
+            let Ok((cycle, k)) = evaluator.kinematics_of(&p.mechanism, &p.lengths, p.grashof) else {
                 return Outcome::failed("singular");
             };
             match k.outcome {
