@@ -43,9 +43,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     x.singular_pct,
                     x.amplitude_violation_pct
                 ));
-                ranking.push((t, x.singular_pct, x.torque_change_mean_pct.unwrap_or(f64::NAN)));
+                ranking.push((
+                    t,
+                    x.singular_pct,
+                    x.torque_change_mean_pct.unwrap_or(f64::NAN),
+                ));
             }
-            None => table.push_str(&format!("| {} | no feasible selection | | | |\n", t.title())),
+            None => table.push_str(&format!(
+                "| {} | no feasible selection | | | |\n",
+                t.title()
+            )),
         }
     }
     // The paper's ranking criterion: fewest singular linkages, then lowest torque.

@@ -24,7 +24,10 @@ fn main() {
 
 fn real_main() -> Result<(), flapmech::FlapError> {
     // `--file PATH` is this example's own option; the rest are the common ones.
-    let mut file = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/data/six_bar.toml"));
+    let mut file = PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/data/six_bar.toml"
+    ));
     let mut rest = Vec::new();
     let mut it = std::env::args().skip(1);
     while let Some(a) = it.next() {
@@ -47,7 +50,14 @@ fn real_main() -> Result<(), flapmech::FlapError> {
     let dir = RunDir::create(&args.out)?;
     let nominal = topo.nominal_layout();
     let region = topo.region();
-    let r = run_space(Arc::new(topo), "reference design", &nominal, region, &config, &dir)?;
+    let r = run_space(
+        Arc::new(topo),
+        "reference design",
+        &nominal,
+        region,
+        &config,
+        &dir,
+    )?;
     write_report(&dir, &r)?;
     println!("{}", markdown(&r));
     println!("results in {}", dir.path().display());

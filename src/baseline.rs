@@ -53,7 +53,11 @@ fn refine(phi: &[f64], k: usize) -> f64 {
     let m = phi.len();
     let (a, b, c) = (phi[(k + m - 1) % m], phi[k], phi[(k + 1) % m]);
     let den = a - 2.0 * b + c;
-    let off = if den.abs() > 1e-300 { 0.5 * (a - c) / den } else { 0.0 };
+    let off = if den.abs() > 1e-300 {
+        0.5 * (a - c) / den
+    } else {
+        0.0
+    };
     k as f64 + off.clamp(-0.5, 0.5)
 }
 
@@ -153,8 +157,26 @@ pub fn constrained_lengths(topology: Topology, layout: &[P2]) -> Vec<f64> {
             (7, 4),
             (7, 1),
         ],
-        Topology::K => &[(1, 2), (2, 3), (4, 1), (4, 5), (5, 6), (6, 7), (7, 4), (7, 1)],
-        Topology::C => &[(1, 2), (2, 3), (3, 4), (4, 1), (4, 5), (3, 5), (6, 4), (6, 1)],
+        Topology::K => &[
+            (1, 2),
+            (2, 3),
+            (4, 1),
+            (4, 5),
+            (5, 6),
+            (6, 7),
+            (7, 4),
+            (7, 1),
+        ],
+        Topology::C => &[
+            (1, 2),
+            (2, 3),
+            (3, 4),
+            (4, 1),
+            (4, 5),
+            (3, 5),
+            (6, 4),
+            (6, 1),
+        ],
     };
     pairs.iter().map(|&(i, j)| dist(n(i), n(j))).collect()
 }
@@ -343,7 +365,9 @@ pub fn synthesize(topology: Topology, seed: u64, budget: SynthesisBudget) -> Opt
         let mut x = x0;
         // Restarted Nelder–Mead: a fresh simplex escapes early collapse.
         for _ in 0..3 {
-            let solver = NelderMead::new(simplex.clone()).with_sd_tolerance(1e-12).ok()?;
+            let solver = NelderMead::new(simplex.clone())
+                .with_sd_tolerance(1e-12)
+                .ok()?;
             let res = Executor::new(
                 Synthesis {
                     topology,
@@ -406,7 +430,12 @@ impl Baseline {
             y1 = y1.max(p[1]);
         }
         let m = BOX_MARGIN;
-        vec![[x0 - m, y0 - m], [x1 + m, y0 - m], [x1 + m, y1 + m], [x0 - m, y1 + m]]
+        vec![
+            [x0 - m, y0 - m],
+            [x1 + m, y0 - m],
+            [x1 + m, y1 + m],
+            [x0 - m, y1 + m],
+        ]
     }
 
     /// Loads the shipped baseline of a topology (`data/baselines/<T>.json`,

@@ -52,6 +52,32 @@ impl RunArgs {
     }
 }
 
+/// Runs the whole workflow for one topology as an example program does:
+/// parses `--out`/`--quick`, runs (or resumes), writes the report and prints
+/// a summary.
+pub fn run_topology_example(
+    name: &str,
+    topology: crate::topology::Topology,
+) -> Result<crate::workflow::WorkflowResult, FlapError> {
+    let args = RunArgs::from_env(name)?;
+    let config = if args.quick {
+        crate::workflow::WorkflowConfig::quick()
+    } else {
+        crate::workflow::WorkflowConfig::paper()
+    };
+    let dir = crate::output::RunDir::create(&args.out)?;
+    let start = std::time::Instant::now();
+    let result = crate::workflow::run(topology, &config, &dir)?;
+    crate::report::write_report(&dir, &result)?;
+    println!("{}", crate::report::markdown(&result));
+    println!(
+        "finished in {:.1} s; results in {}",
+        start.elapsed().as_secs_f64(),
+        dir.path().display()
+    );
+    Ok(result)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -79,30 +105,4 @@ mod tests {
             Err(FlapError::Usage(_))
         ));
     }
-}
-
-/// Runs the whole workflow for one topology as an example program does:
-/// parses `--out`/`--quick`, runs (or resumes), writes the report and prints
-/// a summary.
-pub fn run_topology_example(
-    name: &str,
-    topology: crate::topology::Topology,
-) -> Result<crate::workflow::WorkflowResult, FlapError> {
-    let args = RunArgs::from_env(name)?;
-    let config = if args.quick {
-        crate::workflow::WorkflowConfig::quick()
-    } else {
-        crate::workflow::WorkflowConfig::paper()
-    };
-    let dir = crate::output::RunDir::create(&args.out)?;
-    let start = std::time::Instant::now();
-    let result = crate::workflow::run(topology, &config, &dir)?;
-    crate::report::write_report(&dir, &result)?;
-    println!("{}", crate::report::markdown(&result));
-    println!(
-        "finished in {:.1} s; results in {}",
-        start.elapsed().as_secs_f64(),
-        dir.path().display()
-    );
-    Ok(result)
 }

@@ -103,7 +103,10 @@ impl CustomTopology {
         }
         // Normalize: crank pivot at the origin, crank of unit length.
         let m = &file.mechanism;
-        let pos = |id: NodeId| m.node_position(id).ok_or_else(|| config_err(format!("unknown node {id}")));
+        let pos = |id: NodeId| {
+            m.node_position(id)
+                .ok_or_else(|| config_err(format!("unknown node {id}")))
+        };
         let g = pos(m.input.ground)?;
         let c = pos(m.input.node)?;
         let crank = (c[0] - g[0]).hypot(c[1] - g[1]);
@@ -126,7 +129,9 @@ impl CustomTopology {
         let mut seen = BTreeSet::new();
         let mut design_idx = Vec::new();
         for &d in &file.design_nodes {
-            let i = idx(d).ok_or_else(|| config_err(format!("design node {d} is not a node of the mechanism")))?;
+            let i = idx(d).ok_or_else(|| {
+                config_err(format!("design node {d} is not a node of the mechanism"))
+            })?;
             if !seen.insert(d) {
                 return Err(config_err(format!("design node {d} is listed twice")));
             }
@@ -159,7 +164,11 @@ impl CustomTopology {
                 }
                 Element::GroundPivot { node } => grounds.push(ix(node)),
                 Element::SliderOnBinary { pivot, slider } => slots.push((ix(pivot), ix(slider))),
-                Element::SliderOnTernary { vertex, slider, other } => {
+                Element::SliderOnTernary {
+                    vertex,
+                    slider,
+                    other,
+                } => {
                     slots.push((ix(vertex), ix(slider)));
                     rigid.push((ix(vertex), ix(other)));
                 }
@@ -173,7 +182,9 @@ impl CustomTopology {
             Some(l) => {
                 let mut o = [0; 4];
                 for (k, id) in l.iter().enumerate() {
-                    o[k] = idx(*id).ok_or_else(|| config_err(format!("grashof_loop node {id} is not a node")))?;
+                    o[k] = idx(*id).ok_or_else(|| {
+                        config_err(format!("grashof_loop node {id} is not a node"))
+                    })?;
                 }
                 Some(o)
             }
@@ -224,7 +235,12 @@ impl CustomTopology {
             y1 = y1.max(p[1]);
         }
         let m = BOX_MARGIN;
-        vec![[x0 - m, y0 - m], [x1 + m, y0 - m], [x1 + m, y1 + m], [x0 - m, y1 + m]]
+        vec![
+            [x0 - m, y0 - m],
+            [x1 + m, y0 - m],
+            [x1 + m, y1 + m],
+            [x0 - m, y1 + m],
+        ]
     }
 
     fn dist(p: &[P2], i: usize, j: usize) -> f64 {
@@ -252,7 +268,10 @@ impl CustomTopology {
     }
 
     fn moving_grounds(&self) -> impl Iterator<Item = usize> + '_ {
-        self.grounds.iter().copied().filter(move |&g| g != self.crank_pivot)
+        self.grounds
+            .iter()
+            .copied()
+            .filter(move |&g| g != self.crank_pivot)
     }
 }
 
@@ -286,7 +305,11 @@ impl DesignSpace for CustomTopology {
         Ok(m)
     }
     fn lengths(&self, layout: &[P2]) -> Vec<f64> {
-        let mut v: Vec<f64> = self.rigid.iter().map(|&(i, j)| Self::dist(layout, i, j)).collect();
+        let mut v: Vec<f64> = self
+            .rigid
+            .iter()
+            .map(|&(i, j)| Self::dist(layout, i, j))
+            .collect();
         v.extend(self.ground_pairs(layout));
         v
     }
@@ -312,7 +335,11 @@ impl DesignSpace for CustomTopology {
         n
     }
     fn tolerance_vector(&self, layout: &[P2]) -> Vec<f64> {
-        let mut v: Vec<f64> = self.rigid.iter().map(|&(i, j)| Self::dist(layout, i, j)).collect();
+        let mut v: Vec<f64> = self
+            .rigid
+            .iter()
+            .map(|&(i, j)| Self::dist(layout, i, j))
+            .collect();
         for g in self.moving_grounds() {
             v.extend(layout[g]);
         }
@@ -330,7 +357,9 @@ impl DesignSpace for CustomTopology {
         for (k, g) in self.moving_grounds().enumerate() {
             layout[g] = [v[nr + 2 * k], v[nr + 2 * k + 1]];
         }
-        let mut m = self.mechanism(&layout).map_err(|_| AssemblyFailure::BadVector)?;
+        let mut m = self
+            .mechanism(&layout)
+            .map_err(|_| AssemblyFailure::BadVector)?;
         m.length_overrides = self
             .rigid
             .iter()

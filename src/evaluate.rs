@@ -170,7 +170,10 @@ impl Evaluator {
     }
 
     /// An evaluator for any design space (e.g. a user-defined topology).
-    pub fn for_space(space: Arc<dyn DesignSpace>, config: EvaluatorConfig) -> Result<Self, FlapError> {
+    pub fn for_space(
+        space: Arc<dyn DesignSpace>,
+        config: EvaluatorConfig,
+    ) -> Result<Self, FlapError> {
         if !(config.frequency.is_finite() && config.frequency > 0.0) {
             return Err(FlapError::Config(format!(
                 "frequency must be positive, got {}",
@@ -178,7 +181,9 @@ impl Evaluator {
             )));
         }
         if config.region.len() < 3 {
-            return Err(FlapError::Config("the box needs at least 3 vertices".into()));
+            return Err(FlapError::Config(
+                "the box needs at least 3 vertices".into(),
+            ));
         }
         Ok(Self { space, config })
     }
@@ -212,7 +217,11 @@ impl Evaluator {
         let ratio_min = lengths.iter().copied().fold(f64::INFINITY, f64::min);
         let cycle = simulate(mech, &self.config.sim)?;
         let ok = matches!(cycle.outcome, Outcome::Ok | Outcome::Defective { .. });
-        let phi0 = if ok { cycle.amplitude().unwrap_or(0.0) } else { 0.0 };
+        let phi0 = if ok {
+            cycle.amplitude().unwrap_or(0.0)
+        } else {
+            0.0
+        };
         let fti_cr = if cycle.outcome.is_ok() {
             cycle.fti_cr().unwrap_or(0.0)
         } else {
@@ -258,7 +267,7 @@ impl Evaluator {
     /// The non-dimensional sweep Ω̃ = π (dφ/dθ)/φ0 at the FEM steps and the
     /// period T̃ = 2 φ0 r̂2 r_a (REFERENCE §1).
     pub fn sweep_samples(&self, cycle: &Cycle, phi0: f64) -> Result<(f64, Vec<f64>), FlapError> {
-        if !(phi0 > 0.0) {
+        if phi0.is_nan() || phi0 <= 0.0 {
             return Err(FlapError::Evaluation("amplitude is zero".into()));
         }
         let d = cycle

@@ -5,8 +5,8 @@
 //! as an oracle for the FEM on D, K and C, and as a fast inner loop for the
 //! synthesis of the reconstructed baselines.
 
-use crate::topology::geometry::{P2, add, dist, norm, rotate, scale, signed_angle, sub};
 use crate::topology::Topology;
+use crate::topology::geometry::{P2, add, dist, norm, positive, rotate, scale, signed_angle, sub};
 
 /// One revolution of a topology solved by dyads.
 #[derive(Debug, Clone)]
@@ -22,7 +22,7 @@ pub struct DyadCycle {
 /// Both intersections of circle (c1, r1) and (c2, r2).
 fn both(c1: P2, r1: f64, c2: P2, r2: f64) -> Option<[P2; 2]> {
     let d = dist(c1, c2);
-    if !(d > 0.0) {
+    if !positive(d) {
         return None;
     }
     let a = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d);
@@ -92,7 +92,7 @@ pub fn solve(topology: Topology, layout: &[P2], steps: usize) -> Option<DyadCycl
                 let c = [[x3, p[1][1] + h2.sqrt()], [x3, p[1][1] - h2.sqrt()]];
                 p[2] = nearest(c, prev[2]);
                 let d43 = dist(p[2], n(4));
-                if !(d43 > 0.0) {
+                if !positive(d43) {
                     return None;
                 }
                 let u43 = scale(sub(p[2], n(4)), 1.0 / d43);
@@ -104,8 +104,10 @@ pub fn solve(topology: Topology, layout: &[P2], steps: usize) -> Option<DyadCycl
         let raw = v[1].atan2(v[0]);
         let phi = match last_phi {
             None => raw,
-            Some(lp) => lp + (raw - lp + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                - std::f64::consts::PI,
+            Some(lp) => {
+                lp + (raw - lp + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                    - std::f64::consts::PI
+            }
         };
         last_phi = Some(phi);
         out.theta.push(th);

@@ -36,7 +36,11 @@ impl RunDir {
 
     /// Writes `value` as pretty JSON, atomically (temporary file, then rename),
     /// so a kill never leaves a half-written file behind.
-    pub fn write_json<T: Serialize + ?Sized>(&self, name: &str, value: &T) -> Result<(), FlapError> {
+    pub fn write_json<T: Serialize + ?Sized>(
+        &self,
+        name: &str,
+        value: &T,
+    ) -> Result<(), FlapError> {
         let text = serde_json::to_string_pretty(value)?;
         self.write_text(name, &text)
     }
@@ -72,7 +76,10 @@ impl RunDir {
     }
 
     /// Opens (or creates) an append-only journal of JSON lines.
-    pub fn journal<T: Serialize + DeserializeOwned>(&self, name: &str) -> Result<Journal<T>, FlapError> {
+    pub fn journal<T: Serialize + DeserializeOwned>(
+        &self,
+        name: &str,
+    ) -> Result<Journal<T>, FlapError> {
         Journal::open(self.file(name))
     }
 }
@@ -121,7 +128,8 @@ impl<T: Serialize + DeserializeOwned> Journal<T> {
             .open(&path)
             .map_err(|e| FlapError::io(&path, e))?;
         // Drop a torn tail so the next append starts on a clean line.
-        file.set_len(good_len).map_err(|e| FlapError::io(&path, e))?;
+        file.set_len(good_len)
+            .map_err(|e| FlapError::io(&path, e))?;
         let mut writer = BufWriter::new(file);
         use std::io::Seek;
         writer
@@ -143,7 +151,9 @@ impl<T: Serialize + DeserializeOwned> Journal<T> {
     pub fn append(&mut self, record: T) -> Result<(), FlapError> {
         let line = serde_json::to_string(&record)?;
         writeln!(self.writer, "{line}").map_err(|e| FlapError::io(&self.path, e))?;
-        self.writer.flush().map_err(|e| FlapError::io(&self.path, e))?;
+        self.writer
+            .flush()
+            .map_err(|e| FlapError::io(&self.path, e))?;
         self.records.push(record);
         Ok(())
     }
@@ -168,7 +178,10 @@ mod tests {
             j.append((2, 1.5)).unwrap();
         }
         // Simulate a kill in the middle of a write.
-        let mut f = OpenOptions::new().append(true).open(dir.file("j.jsonl")).unwrap();
+        let mut f = OpenOptions::new()
+            .append(true)
+            .open(dir.file("j.jsonl"))
+            .unwrap();
         write!(f, "[3, 2.").unwrap();
         drop(f);
         let mut j = dir.journal::<(u32, f64)>("j.jsonl").unwrap();

@@ -34,7 +34,12 @@ pub struct Series {
 
 impl Series {
     /// A series with the given label, points, mark and palette colour.
-    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, mark: Mark, color: usize) -> Self {
+    pub fn new(
+        label: impl Into<String>,
+        points: Vec<(f64, f64)>,
+        mark: Mark,
+        color: usize,
+    ) -> Self {
         Self {
             label: label.into(),
             points,
@@ -145,12 +150,18 @@ pub fn xy_plot(
     for s in series.iter().filter(|s| s.mark == Mark::Squares) {
         let c = color(s.color);
         chart
-            .draw_series(s.points.iter().filter(|p| p.0.is_finite() && p.1.is_finite()).map(
-                |&p| {
-                    EmptyElement::at(p)
-                        + plotters::element::Rectangle::new([(-5, -5), (5, 5)], c.stroke_width(2))
-                },
-            ))
+            .draw_series(
+                s.points
+                    .iter()
+                    .filter(|p| p.0.is_finite() && p.1.is_finite())
+                    .map(|&p| {
+                        EmptyElement::at(p)
+                            + plotters::element::Rectangle::new(
+                                [(-5, -5), (5, 5)],
+                                c.stroke_width(2),
+                            )
+                    }),
+            )
             .map_err(plot_err)?;
     }
     if any_label {
@@ -215,12 +226,18 @@ pub fn histogram(
     chart
         .draw_series(counts.iter().enumerate().map(|(k, &n)| {
             let a = lo + k as f64 * w;
-            Rectangle::new([(a, 0.0), (a + w, f64::from(n))], color(0).mix(0.6).filled())
+            Rectangle::new(
+                [(a, 0.0), (a + w, f64::from(n))],
+                color(0).mix(0.6).filled(),
+            )
         }))
         .map_err(plot_err)?;
     if let Some(m) = marker.filter(|m| m.is_finite()) {
         chart
-            .draw_series(LineSeries::new(vec![(m, 0.0), (m, top)], color(1).stroke_width(2)))
+            .draw_series(LineSeries::new(
+                vec![(m, 0.0), (m, top)],
+                color(1).stroke_width(2),
+            ))
             .map_err(plot_err)?;
     }
     root.present().map_err(plot_err)?;
@@ -341,7 +358,15 @@ mod tests {
         assert_eq!(svg.matches("<circle").count(), 20);
 
         let h = dir.join("h.svg");
-        histogram(&h, "hist", "x", &[1.0, 2.0, 2.0, 3.0, f64::NAN], 3, Some(2.5)).unwrap();
+        histogram(
+            &h,
+            "hist",
+            "x",
+            &[1.0, 2.0, 2.0, 3.0, f64::NAN],
+            3,
+            Some(2.5),
+        )
+        .unwrap();
         assert!(std::fs::read_to_string(&h).unwrap().contains("hist"));
         assert!(histogram(&h, "empty", "x", &[f64::NAN], 3, None).is_err());
 

@@ -7,7 +7,10 @@ use crate::output::RunDir;
 use crate::plot::{Drawing, Mark, Series, histogram, mechanism_drawing, xy_plot};
 use crate::workflow::{DesignRecord, WorkflowResult};
 
-fn phase_series(d: &DesignRecord, f: impl Fn(usize, &crate::evaluate::SweepHistory) -> f64) -> Vec<(f64, f64)> {
+fn phase_series(
+    d: &DesignRecord,
+    f: impl Fn(usize, &crate::evaluate::SweepHistory) -> f64,
+) -> Vec<(f64, f64)> {
     let Some(h) = &d.history else {
         return Vec::new();
     };
@@ -35,7 +38,12 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
         ),
     ];
     if let Some(s) = sel {
-        series.push(Series::new("selected", vec![(s.power_w, s.lift_n)], Mark::Squares, 2));
+        series.push(Series::new(
+            "selected",
+            vec![(s.power_w, s.lift_n)],
+            Mark::Squares,
+            2,
+        ));
     }
     if !r.pareto.is_empty() || r.baseline.power_w.is_finite() {
         xy_plot(
@@ -75,7 +83,10 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
         )?;
         xy_plot(
             &dir.file("singularity.svg"),
-            &format!("{t}: singular share in ±{} mm", r.config.tolerance.tolerance_mm),
+            &format!(
+                "{t}: singular share in ±{} mm",
+                r.config.tolerance.tolerance_mm
+            ),
             "Pareto index (by mean power)",
             "singular (%)",
             &[Series::new(
@@ -91,8 +102,18 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     }
     // Sweep profiles, pitch and lift coefficient: baseline vs selected.
     let mut sweep = vec![
-        Series::new("Ω̃ baseline", phase_series(&r.baseline, |i, h| h.sweep[i]), Mark::Line, 1),
-        Series::new("α (rad) baseline", phase_series(&r.baseline, |i, h| h.alpha[i]), Mark::Line, 4),
+        Series::new(
+            "Ω̃ baseline",
+            phase_series(&r.baseline, |i, h| h.sweep[i]),
+            Mark::Line,
+            1,
+        ),
+        Series::new(
+            "α (rad) baseline",
+            phase_series(&r.baseline, |i, h| h.alpha[i]),
+            Mark::Line,
+            4,
+        ),
     ];
     let mut lift = vec![Series::new(
         "C_L baseline",
@@ -101,12 +122,39 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
         1,
     )];
     if let Some(s) = sel {
-        sweep.push(Series::new("Ω̃ selected", phase_series(s, |i, h| h.sweep[i]), Mark::ThickLine, 0));
-        sweep.push(Series::new("α (rad) selected", phase_series(s, |i, h| h.alpha[i]), Mark::ThickLine, 3));
-        lift.push(Series::new("C_L selected", phase_series(s, |i, h| h.c_l[i]), Mark::ThickLine, 0));
+        sweep.push(Series::new(
+            "Ω̃ selected",
+            phase_series(s, |i, h| h.sweep[i]),
+            Mark::ThickLine,
+            0,
+        ));
+        sweep.push(Series::new(
+            "α (rad) selected",
+            phase_series(s, |i, h| h.alpha[i]),
+            Mark::ThickLine,
+            3,
+        ));
+        lift.push(Series::new(
+            "C_L selected",
+            phase_series(s, |i, h| h.c_l[i]),
+            Mark::ThickLine,
+            0,
+        ));
     }
-    xy_plot(&dir.file("sweep_profiles.svg"), &format!("{t}: sweep velocity and pitch"), "t / T", "Ω̃, α", &sweep)?;
-    xy_plot(&dir.file("lift_coefficient.svg"), &format!("{t}: lift coefficient"), "t / T", "C_L", &lift)?;
+    xy_plot(
+        &dir.file("sweep_profiles.svg"),
+        &format!("{t}: sweep velocity and pitch"),
+        "t / T",
+        "Ω̃, α",
+        &sweep,
+    )?;
+    xy_plot(
+        &dir.file("lift_coefficient.svg"),
+        &format!("{t}: lift coefficient"),
+        "t / T",
+        "C_L",
+        &lift,
+    )?;
     // Mechanism drawings.
     let mut drawings = vec![Drawing {
         label: r.baseline_label.clone(),
@@ -122,14 +170,36 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
             color: 0,
         });
     }
-    mechanism_drawing(&dir.file("mechanisms.svg"), &format!("{t}: mechanisms (crank = 1)"), &drawings, None)?;
+    mechanism_drawing(
+        &dir.file("mechanisms.svg"),
+        &format!("{t}: mechanisms (crank = 1)"),
+        &drawings,
+        None,
+    )?;
     // Tolerance histograms of the selected design.
-    if let Some(tr) = r.selected.and_then(|i| r.tolerance.iter().find(|x| x.design == i)) {
+    if let Some(tr) = r
+        .selected
+        .and_then(|i| r.tolerance.iter().find(|x| x.design == i))
+    {
         let fti: Vec<f64> = tr.kinematic_cloud.iter().map(|p| p.0).collect();
         let phi: Vec<f64> = tr.kinematic_cloud.iter().map(|p| p.1).collect();
         if !fti.is_empty() {
-            histogram(&dir.file("tolerance_fti.svg"), &format!("{t} selected: FTI_cr in ±{} mm", tr.tolerance_mm), "FTI_cr", &fti, 15, Some(r.config.fti_min))?;
-            histogram(&dir.file("tolerance_phi0.svg"), &format!("{t} selected: φ0 in ±{} mm", tr.tolerance_mm), "φ0 (deg)", &phi, 15, Some(120.0))?;
+            histogram(
+                &dir.file("tolerance_fti.svg"),
+                &format!("{t} selected: FTI_cr in ±{} mm", tr.tolerance_mm),
+                "FTI_cr",
+                &fti,
+                15,
+                Some(r.config.fti_min),
+            )?;
+            histogram(
+                &dir.file("tolerance_phi0.svg"),
+                &format!("{t} selected: φ0 in ±{} mm", tr.tolerance_mm),
+                "φ0 (deg)",
+                &phi,
+                15,
+                Some(120.0),
+            )?;
         }
     }
     dir.write_text("report.md", &markdown(r))?;
@@ -157,14 +227,25 @@ pub fn markdown(r: &WorkflowResult) -> String {
             ""
         },
         match &r.config.aero {
-            crate::evaluate::AeroModel::Uvlm(c) => format!("2D UVLM, N = {}, N_t = {}, {} cycles", c.panels, c.time_divisor, c.cycles),
+            crate::evaluate::AeroModel::Uvlm(c) => format!(
+                "2D UVLM, N = {}, N_t = {}, {} cycles",
+                c.panels, c.time_divisor, c.cycles
+            ),
             crate::evaluate::AeroModel::QuasiSteady => "quasi-steady model".into(),
         },
         r.config.target_lift_gf
     );
-    let _ = writeln!(s, "Pareto set: {} designs; seeds: {}.\n", r.pareto.len(), r.seeds.len());
+    let _ = writeln!(
+        s,
+        "Pareto set: {} designs; seeds: {}.\n",
+        r.pareto.len(),
+        r.seeds.len()
+    );
     let _ = writeln!(s, "## Selected design vs tolerances (cf. paper Tab. 3)\n");
-    let _ = writeln!(s, "| tolerance (mm) | singular % | amplitude violation % | FTI violation % | P̄ decrease % | τ0 increase % |");
+    let _ = writeln!(
+        s,
+        "| tolerance (mm) | singular % | amplitude violation % | FTI violation % | P̄ decrease % | τ0 increase % |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---|");
     let sel_rows = r
         .selected
@@ -183,14 +264,25 @@ pub fn markdown(r: &WorkflowResult) -> String {
             pm(x.torque_change_mean_pct, x.torque_change_sd_pct)
         );
     }
-    let _ = writeln!(s, "\n## Baseline vs selected at equal lift (cf. paper Tab. 4)\n");
-    let _ = writeln!(s, "| design | C̄_L | φ0 (deg) | f (Hz) | P̄ (W) | τ0 (kg·cm) | FTI_cr |");
+    let _ = writeln!(
+        s,
+        "\n## Baseline vs selected at equal lift (cf. paper Tab. 4)\n"
+    );
+    let _ = writeln!(
+        s,
+        "| design | C̄_L | φ0 (deg) | f (Hz) | P̄ (W) | τ0 (kg·cm) | FTI_cr |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|");
     let row = |s: &mut String, name: &str, d: &DesignRecord| {
         let _ = writeln!(
             s,
             "| {name} | {:.2} | {:.0} | {:.1} | {:.1} | {:.1} | {:.2} |",
-            d.c_l, d.phi0_deg, d.target_frequency_hz, d.target_power_w, d.target_torque_kg_cm, d.fti_cr
+            d.c_l,
+            d.phi0_deg,
+            d.target_frequency_hz,
+            d.target_power_w,
+            d.target_torque_kg_cm,
+            d.fti_cr
         );
     };
     row(&mut s, &r.baseline_label, &r.baseline);
@@ -198,21 +290,38 @@ pub fn markdown(r: &WorkflowResult) -> String {
         row(&mut s, &format!("selected (#{})", d.index.unwrap_or(0)), d);
     }
     let _ = writeln!(s, "\n## Pareto set\n");
-    let _ = writeln!(s, "| # | φ0 | FTI_cr | C̄_L | L̄ 15 Hz (N) | P̄ 15 Hz (W) | f (Hz) | saving % | τ0 change % | singular % |");
+    let _ = writeln!(
+        s,
+        "| # | φ0 | FTI_cr | C̄_L | L̄ 15 Hz (N) | P̄ 15 Hz (W) | f (Hz) | saving % | τ0 change % | singular % |"
+    );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|");
     for d in &r.pareto {
         let i = d.index.unwrap_or(0);
-        let sing = r.tolerance.iter().find(|x| x.design == i).map_or("—".to_string(), |x| format!("{:.0}", x.singular_pct));
+        let sing = r
+            .tolerance
+            .iter()
+            .find(|x| x.design == i)
+            .map_or("—".to_string(), |x| format!("{:.0}", x.singular_pct));
         let _ = writeln!(
             s,
             "| {i} | {:.1} | {:.2} | {:.2} | {:.3} | {:.2} | {:.1} | {:.1} | {:.0} | {sing} |",
-            d.phi0_deg, d.fti_cr, d.c_l, d.lift_n, d.power_w, d.target_frequency_hz, d.power_saving_pct, d.torque_change_pct
+            d.phi0_deg,
+            d.fti_cr,
+            d.c_l,
+            d.lift_n,
+            d.power_w,
+            d.target_frequency_hz,
+            d.power_saving_pct,
+            d.torque_change_pct
         );
     }
     let _ = writeln!(s, "\n## Stage timings\n");
     for (name, secs) in &r.timings {
         let _ = writeln!(s, "- {name}: {secs:.1} s");
     }
-    let _ = writeln!(s, "\nFigures: pareto_front.svg, saving_vs_torque.svg, singularity.svg, sweep_profiles.svg, lift_coefficient.svg, mechanisms.svg, tolerance_fti.svg, tolerance_phi0.svg.");
+    let _ = writeln!(
+        s,
+        "\nFigures: pareto_front.svg, saving_vs_torque.svg, singularity.svg, sweep_profiles.svg, lift_coefficient.svg, mechanisms.svg, tolerance_fti.svg, tolerance_phi0.svg."
+    );
     s
 }

@@ -97,7 +97,8 @@ impl DesignSpace for Topology {
     }
     fn perturbed(&self, v: &[f64], nominal: &[P2]) -> Result<Perturbed, AssemblyFailure> {
         let layout = self.layout_from_tolerance_vector(v, nominal)?;
-        let mechanism = Topology::mechanism(*self, &layout).map_err(|_| AssemblyFailure::BadVector)?;
+        let mechanism =
+            Topology::mechanism(*self, &layout).map_err(|_| AssemblyFailure::BadVector)?;
         Ok(Perturbed {
             mechanism,
             lengths: constrained_lengths(*self, &layout),

@@ -39,7 +39,10 @@ fn malformed_files_name_the_problem() {
     let e = err(&SIX_BAR.replacen("type = \"binary\"", "type = \"hinge\"", 1));
     assert!(e.contains("hinge"), "{e}");
     // Removing the output rocker leaves node 6 dangling: the model says so.
-    let e = err(&SIX_BAR.replace("[[mechanism.elements]]\ntype = \"binary\"\na = 6\nb = 7\n", ""));
+    let e = err(&SIX_BAR.replace(
+        "[[mechanism.elements]]\ntype = \"binary\"\na = 6\nb = 7\n",
+        "",
+    ));
     assert!(e.contains("invalid mechanism"), "{e}");
 }
 
@@ -49,7 +52,11 @@ fn a_mechanism_that_cannot_turn_is_rejected_with_its_outcome() {
     // shorter than the crank and the input loop cannot follow a full turn.
     let t = CustomTopology::from_toml(SIX_BAR).unwrap();
     let p = t.nominal_layout();
-    let far = format!("x = {:.6}\ny = {:.6}", 10.0 * (p[3][0] + 0.02), 10.0 * (p[3][1] + 0.05));
+    let far = format!(
+        "x = {:.6}\ny = {:.6}",
+        10.0 * (p[3][0] + 0.02),
+        10.0 * (p[3][1] + 0.05)
+    );
     let lines: Vec<&str> = SIX_BAR.lines().collect();
     let k = lines.iter().position(|l| *l == "id = 3").unwrap();
     let mut text = lines[..k + 1].join("\n");
@@ -71,7 +78,15 @@ fn the_example_file_runs_the_quick_workflow() {
     cfg.progress = false;
     let nominal = t.nominal_layout();
     let region = t.region();
-    let r = run_space(Arc::new(t), "reference design", &nominal, region, &cfg, &dir).unwrap();
+    let r = run_space(
+        Arc::new(t),
+        "reference design",
+        &nominal,
+        region,
+        &cfg,
+        &dir,
+    )
+    .unwrap();
     assert!(r.baseline.lift_n > 0.0);
     assert!(!r.pareto.is_empty());
     let _ = std::fs::remove_dir_all(dir.path());

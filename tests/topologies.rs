@@ -7,7 +7,11 @@ use flapmech::topology::Topology;
 use linkage_fem::{SimOptions, simulate};
 
 fn baseline(t: Topology) -> Baseline {
-    let path = format!("{}/data/baselines/{}.json", env!("CARGO_MANIFEST_DIR"), t.label());
+    let path = format!(
+        "{}/data/baselines/{}.json",
+        env!("CARGO_MANIFEST_DIR"),
+        t.label()
+    );
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 
@@ -40,7 +44,10 @@ fn baselines_meet_their_targets_in_the_fem() {
         assert!(cyc.outcome.is_ok(), "{t}: {:?}", cyc.outcome);
         let phi0 = cyc.amplitude().unwrap().to_degrees();
         let qrr = cyc.qrr().unwrap();
-        println!("{t}: φ0 = {phi0:.3}°, QRR = {qrr:.4}, FTI_cr = {:?}", cyc.fti_cr());
+        println!(
+            "{t}: φ0 = {phi0:.3}°, QRR = {qrr:.4}, FTI_cr = {:?}",
+            cyc.fti_cr()
+        );
         assert!((phi0 - t.phi0_target_deg()).abs() < 1.0, "{t}: φ0 {phi0}");
         assert!((qrr - 1.0).abs() < 0.01, "{t}: QRR {qrr}");
     }

@@ -4,6 +4,11 @@
 /// A point in the plane.
 pub type P2 = [f64; 2];
 
+/// `x > 0`, false for NaN: the guard for lengths and distances.
+pub(crate) fn positive(x: f64) -> bool {
+    x > 0.0
+}
+
 pub(crate) fn sub(a: P2, b: P2) -> P2 {
     [a[0] - b[0], a[1] - b[1]]
 }
@@ -51,7 +56,7 @@ pub(crate) fn side(a: P2, b: P2, p: P2) -> f64 {
 /// `s` of the directed line c1→c2; `None` when the circles do not meet.
 pub(crate) fn circle_circle(c1: P2, r1: f64, c2: P2, r2: f64, s: f64) -> Option<P2> {
     let d = dist(c1, c2);
-    if !(d > 0.0) || !(r1 > 0.0) || !(r2 > 0.0) {
+    if !positive(d) || !positive(r1) || !positive(r2) {
         return None;
     }
     let a = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d);
@@ -69,7 +74,7 @@ pub(crate) fn circle_circle(c1: P2, r1: f64, c2: P2, r2: f64, s: f64) -> Option<
 pub(crate) fn circle_vertical(c: P2, r: f64, x0: f64, s: f64) -> Option<P2> {
     let dx = x0 - c[0];
     let h2 = r * r - dx * dx;
-    if !(r > 0.0) || h2 < 0.0 {
+    if !positive(r) || h2 < 0.0 {
         return None;
     }
     Some([x0, c[1] + s * h2.sqrt()])

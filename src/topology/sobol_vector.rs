@@ -124,14 +124,14 @@ impl Topology {
                     <[f64; 10]>::try_from(v).map_err(|_| AssemblyFailure::BadVector)?;
                 let p2 = scale(crank_dir, l12);
                 let p4 = scale(dir14, l41);
-                let p7 = circle_circle(p1, l71, p4, l74, side(p1, nom(4), nom(7)))
-                    .ok_or(fail(7))?;
-                let p3 = circle_circle(p2, l23, p4, l34, side(nom(2), nom(4), nom(3)))
-                    .ok_or(fail(3))?;
+                let p7 =
+                    circle_circle(p1, l71, p4, l74, side(p1, nom(4), nom(7))).ok_or(fail(7))?;
+                let p3 =
+                    circle_circle(p2, l23, p4, l34, side(nom(2), nom(4), nom(3))).ok_or(fail(3))?;
                 let u43 = scale(sub(p3, p4), 1.0 / l34);
                 let p5 = super::geometry::add(p4, scale(rotate(u43, ang), l45));
-                let p6 = circle_circle(p5, l56, p7, l67, side(nom(5), nom(7), nom(6)))
-                    .ok_or(fail(6))?;
+                let p6 =
+                    circle_circle(p5, l56, p7, l67, side(nom(5), nom(7), nom(6))).ok_or(fail(6))?;
                 out.copy_from_slice(&[p1, p2, p3, p4, p5, p6, p7]);
             }
             Topology::K => {
@@ -146,16 +146,16 @@ impl Topology {
                 }
                 let s4 = if nom(4)[1] >= 0.0 { 1.0 } else { -1.0 };
                 let p4 = [x4, s4 * h2.sqrt()];
-                let p7 = circle_circle(p1, l71, p4, l74, side(p1, nom(4), nom(7)))
-                    .ok_or(fail(7))?;
+                let p7 =
+                    circle_circle(p1, l71, p4, l74, side(p1, nom(4), nom(7))).ok_or(fail(7))?;
                 let d43 = dist(p3, p4);
-                if !(d43 > 0.0) {
+                if !super::geometry::positive(d43) {
                     return Err(fail(5));
                 }
                 let u43 = scale(sub(p3, p4), 1.0 / d43);
                 let p5 = super::geometry::add(p4, scale(rotate(u43, ang), l45));
-                let p6 = circle_circle(p5, l56, p7, l67, side(nom(5), nom(7), nom(6)))
-                    .ok_or(fail(6))?;
+                let p6 =
+                    circle_circle(p5, l56, p7, l67, side(nom(5), nom(7), nom(6))).ok_or(fail(6))?;
                 out.copy_from_slice(&[p1, p2, p3, p4, p5, p6, p7]);
             }
             Topology::C => {
@@ -163,12 +163,12 @@ impl Topology {
                     <[f64; 8]>::try_from(v).map_err(|_| AssemblyFailure::BadVector)?;
                 let p2 = scale(crank_dir, l12);
                 let p4 = scale(dir14, l41);
-                let p3 = circle_circle(p2, l23, p4, l34, side(nom(2), nom(4), nom(3)))
-                    .ok_or(fail(3))?;
+                let p3 =
+                    circle_circle(p2, l23, p4, l34, side(nom(2), nom(4), nom(3))).ok_or(fail(3))?;
                 let u43 = scale(sub(p3, p4), 1.0 / l34);
                 let p5 = super::geometry::add(p4, scale(rotate(u43, ang), l45));
-                let p6 = circle_circle(p1, l61, p4, l64, side(p1, nom(4), nom(6)))
-                    .ok_or(fail(6))?;
+                let p6 =
+                    circle_circle(p1, l61, p4, l64, side(p1, nom(4), nom(6))).ok_or(fail(6))?;
                 out.copy_from_slice(&[p1, p2, p3, p4, p5, p6]);
             }
         }

@@ -248,7 +248,14 @@ pub fn run(
     dir: &RunDir,
 ) -> Result<WorkflowResult, FlapError> {
     let b = Baseline::shipped(topology);
-    run_space(Arc::new(topology), &b.label, &b.layout, b.region(), config, dir)
+    run_space(
+        Arc::new(topology),
+        &b.label,
+        &b.layout,
+        b.region(),
+        config,
+        dir,
+    )
 }
 
 /// Runs (or resumes) the workflow for any design space, from the layout of
@@ -302,11 +309,7 @@ pub fn run_space(
                 evaluator: evaluator.clone(),
                 bounds: bounds.clone(),
             };
-            let pb = bar(
-                config.progress,
-                config.seed_runs as u64,
-                "seeds (FTI)",
-            );
+            let pb = bar(config.progress, config.seed_runs as u64, "seeds (FTI)");
             let mut out = Vec::new();
             for run in 0..config.seed_runs {
                 let mut x0 = base.x.clone();
@@ -395,7 +398,13 @@ pub fn run_space(
                 let d = problem
                     .evaluate_design(&p.x)
                     .map_err(|e| FlapError::Evaluation(e.reason))?;
-                recs.push(record(Some(i), p.x.clone(), &d, target_lift, Some(&reference))?);
+                recs.push(record(
+                    Some(i),
+                    p.x.clone(),
+                    &d,
+                    target_lift,
+                    Some(&reference),
+                )?);
                 pb.inc(1);
             }
             pb.finish_and_clear();
@@ -452,7 +461,12 @@ pub fn run_space(
     let shortlist = sj.records().to_vec();
     let selected = shortlist
         .iter()
-        .max_by(|a, b| config.selection.score(a).total_cmp(&config.selection.score(b)))
+        .max_by(|a, b| {
+            config
+                .selection
+                .score(a)
+                .total_cmp(&config.selection.score(b))
+        })
         .map(|r| r.design);
     lap("selection", &mut timings);
     let recheck = match selected {
@@ -464,7 +478,8 @@ pub fn run_space(
                     tolerance_mm: config.recheck_mm,
                     ..config.tolerance
                 };
-                let r = tolerance_study(&evaluator, i, &pareto[i].layout, settings, Some(reference))?;
+                let r =
+                    tolerance_study(&evaluator, i, &pareto[i].layout, settings, Some(reference))?;
                 dir.write_json("recheck.json", &r)?;
                 Some(r)
             }

@@ -107,7 +107,8 @@ pub fn tolerance_study(
             let Ok(p) = space.perturbed(x, nominal) else {
                 return Outcome::failed("singular");
             };
-            let Ok((cycle, k)) = evaluator.kinematics_of(&p.mechanism, &p.lengths, p.grashof) else {
+            let Ok((cycle, k)) = evaluator.kinematics_of(&p.mechanism, &p.lengths, p.grashof)
+            else {
                 return Outcome::failed("singular");
             };
             match k.outcome {
@@ -126,16 +127,18 @@ pub fn tolerance_study(
                 .constraint("grashof", g[1] <= 0.0)
                 .metric("fti_cr", k.fti_cr)
                 .metric("phi0_deg", k.phi0.to_degrees());
-            if let (Some(r), false) = (reference, defective) {
-                if let Ok(a) = evaluator.aero(&cycle, k.phi0) {
-                    if let Ok(op) = a.summary.at_lift(r.target_lift) {
-                        out = out
-                            .metric("power_saving_pct", 100.0 * (1.0 - op.mean_power / r.power))
-                            .metric(
-                                "torque_change_pct",
-                                100.0 * (op.peak_input_torque / r.peak_torque - 1.0),
-                            );
-                    }
+            if let (Some(r), false) = (reference, defective)
+                && let Ok(a) = evaluator.aero(&cycle, k.phi0)
+                && let Ok(op) = a.summary.at_lift(r.target_lift)
+            {
+                let saving = 100.0 * (1.0 - op.mean_power / r.power);
+                let torque = 100.0 * (op.peak_input_torque / r.peak_torque - 1.0);
+                // The report rejects non-finite metrics; such a sample has no
+                // aerodynamic result worth averaging.
+                if saving.is_finite() && torque.is_finite() {
+                    out = out
+                        .metric("power_saving_pct", saving)
+                        .metric("torque_change_pct", torque);
                 }
             }
             out
@@ -248,7 +251,8 @@ impl SelectionRule {
             kept = by_sing.iter().copied().take(self.min_keep).collect();
         }
         let ok = |r: &&ToleranceRecord| {
-            r.fti_mean >= fti_min - self.fti_slack && r.phi0_mean_deg >= phi_min_deg - self.phi0_slack_deg
+            r.fti_mean >= fti_min - self.fti_slack
+                && r.phi0_mean_deg >= phi_min_deg - self.phi0_slack_deg
         };
         let mut good: Vec<&ToleranceRecord> = kept.iter().copied().filter(ok).collect();
         if good.is_empty() {
@@ -256,15 +260,20 @@ impl SelectionRule {
             let mut k = kept.clone();
             k.sort_by(|a, b| {
                 let s = |r: &ToleranceRecord| {
-                    (r.fti_mean - fti_min).min(0.0) + (r.phi0_mean_deg - phi_min_deg).min(0.0) / 10.0
+                    (r.fti_mean - fti_min).min(0.0)
+                        + (r.phi0_mean_deg - phi_min_deg).min(0.0) / 10.0
                 };
                 s(b).total_cmp(&s(a))
             });
             good = k.into_iter().take(self.shortlist.max(1)).collect();
         }
-        let saving = |r: &ToleranceRecord| savings.get(r.design).copied().unwrap_or(f64::NEG_INFINITY);
+        let saving =
+            |r: &ToleranceRecord| savings.get(r.design).copied().unwrap_or(f64::NEG_INFINITY);
         good.sort_by(|a, b| saving(b).total_cmp(&saving(a)));
-        good.iter().take(self.shortlist.max(1)).map(|r| r.design).collect()
+        good.iter()
+            .take(self.shortlist.max(1))
+            .map(|r| r.design)
+            .collect()
     }
 
     /// Step 3: the score of a shortlisted design from its aerodynamic
