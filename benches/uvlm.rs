@@ -1,7 +1,91 @@
-//! Criterion benches (filled in by the owning crate's work).
-use criterion::{Criterion, criterion_group, criterion_main};
+//! Criterion benches of the uvlm2d crate: the wake self-induction kernel and
+//! full hover solves (paper standard case and a finer one).
+use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
+use std::hint::black_box;
+use uvlm2d::kernel::wake_self_induction;
+use uvlm2d::{FruitFlyPitch, Hover, PitchRotation, SinusoidalSweep, SolverConfig, solve};
 
-fn bench(_c: &mut Criterion) {}
+/// A buffer whose slice `[off..off + n]` starts on a 64-byte boundary, like
+/// the solver's wake storage (so the kernel takes its aligned path).
+struct Aligned {
+    data: Vec<f64>,
+    off: usize,
+    n: usize,
+}
 
-criterion_group!(benches, bench);
+impl Aligned {
+    fn new(n: usize, f: impl Fn(usize) -> f64) -> Self {
+        let mut data = vec![0.0; n + 8];
+        let off = data.as_ptr().align_offset(64).min(8);
+        for i in 0..n {
+            data[off + i] = f(i);
+        }
+        Self { data, off, n }
+    }
+    fn get(&self) -> &[f64] {
+        &self.data[self.off..self.off + self.n]
+    }
+    fn get_mut(&mut self) -> &mut [f64] {
+        &mut self.data[self.off..self.off + self.n]
+    }
+}
+
+fn kernel(c: &mut Criterion) {
+    let mut g = c.benchmark_group("uvlm_wake_self_induction");
+    for n in [250usize, 500, 1000, 2000, 4000] {
+        // A wake-like band of vortices over a few chords with small cores.
+        let x = Aligned::new(n, |i| 0.01 * i as f64 + (i as f64 * 0.37).sin());
+        let z = Aligned::new(n, |i| 0.5 * (i as f64 * 0.013).cos());
+        let gam = Aligned::new(n, |i| 0.01 * (i as f64 * 0.1).sin());
+        let core2 = Aligned::new(n, |i| 1e-4 * i as f64);
+        let mut ux = Aligned::new(n, |_| 0.0);
+        let mut uz = Aligned::new(n, |_| 0.0);
+        g.throughput(Throughput::Elements((n * (n - 1) / 2) as u64));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| {
+                wake_self_induction(
+                    x.get(),
+                    z.get(),
+                    gam.get(),
+                    core2.get(),
+                    ux.get_mut(),
+                    uz.get_mut(),
+                );
+                black_box(ux.get()[0] + uz.get()[n - 1])
+            })
+        });
+    }
+    g.finish();
+}
+
+/// The machine's FMA-bound rate, measured the same way as the kernel (same
+/// dispatch, same load on the machine): Elements are floating-point ops.
+fn fma_peak(c: &mut Criterion) {
+    let mut g = c.benchmark_group("uvlm_fma_peak");
+    let iters = 100_000;
+    let flops = uvlm2d::kernel::fma_probe(1, 0.5).1 * iters as u64;
+    g.throughput(Throughput::Elements(flops));
+    g.bench_function("flops", |b| {
+        b.iter(|| black_box(uvlm2d::kernel::fma_probe(black_box(iters), black_box(0.5)).0))
+    });
+    g.finish();
+}
+
+fn hover(c: &mut Criterion) {
+    let mut g = c.benchmark_group("uvlm_hover");
+    g.sample_size(10);
+    let kin = Hover::new(
+        SinusoidalSweep::standard(),
+        FruitFlyPitch::new(PitchRotation::Symmetric),
+    );
+    for (n, nt) in [(20usize, 2usize), (40, 4)] {
+        let cfg = SolverConfig::default().with_panels(n).with_time_divisor(nt);
+        g.bench_function(format!("N{n}_Nt{nt}_3cycles"), |b| {
+            b.iter(|| black_box(solve(&kin, &cfg).unwrap().means().c_l))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, fma_peak, kernel, hover);
 criterion_main!(benches);

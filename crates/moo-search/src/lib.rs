@@ -1,1 +1,79 @@
-//! Constrained single- and multi-objective search with indicators and test problems.
+//! Constrained single- and multi-objective search that survives expensive,
+//! failing evaluations, with Pareto indicators and the field's test problems.
+//!
+//! * [`Problem`]: box bounds, `m` objectives (minimized), `k` inequality
+//!   constraints `g(x) <= 0`. An evaluation may fail ([`EvalFailure`]) or skip
+//!   the objectives of an infeasible point ([`Evaluation::infeasible`]); both
+//!   become infeasible [`Point`]s with a reason, never a crash (a panic inside
+//!   the model is caught and recorded as a failure too).
+//! * Multi-objective: [`ParetoSearch`], a pattern-search Pareto method in the
+//!   spirit of Direct MultiSearch / `paretosearch`, and [`Nsga2`] with Deb's
+//!   constrained domination. Both take seeds and a target set size (default
+//!   60), report [`Progress`] to a per-iteration closure, and serialize whole
+//!   (serde) so a run can be checkpointed and resumed exactly.
+//! * Single objective: [`PatternSearch`], a generalized pattern search
+//!   implemented as an [`argmin`] solver (so argmin's `Executor`, observers
+//!   and checkpointing apply); [`PenalizedCost`] hands a [`Problem`] to argmin's
+//!   own solvers such as Nelder–Mead.
+//! * [`indicators`]: exact hypervolume (2-D and m-D), IGD, spread;
+//!   [`dominance`]: non-dominated sorting and crowding distance;
+//!   [`ParetoArchive`].
+//! * [`problems`]: ZDT1–4, ZDT6, DTLZ1–2, BNH, TNK, OSY, two paraboloids,
+//!   Rosenbrock and a constrained quadratic.
+//!
+//! Determinism: all random choices come from a seeded ChaCha8 generator owned
+//! by the solver state; batches are evaluated in parallel with rayon and their
+//! results consumed in index order, so a run gives the same result for any
+//! thread count.
+//!
+//! Limits: exact hypervolume is `O(n^(m-1) log n)` (fine in 2-D and 3-D,
+//! slow for large sets beyond 4 objectives); NSGA-II has no local refinement
+//! (points stay ~1e-2 from the Pareto set on the two-paraboloid test); the
+//! pattern search needs `2n + 6` evaluations per poll and spends the last 20 %
+//! of its budget refining; no progressive barrier; argmin's `IterState` holds
+//! infinite costs and does not round-trip through JSON (the multi-objective
+//! solvers do; enable serde_json's `float_roundtrip` for exact resumes).
+//!
+//! ```
+//! use moo_search::indicators::hypervolume;
+//! use moo_search::problems::Zdt1;
+//! use moo_search::{Control, ParetoSearch, ParetoSearchConfig};
+//!
+//! let problem = Zdt1::new(30);
+//! let config = ParetoSearchConfig::default()
+//!     .max_evaluations(20_000)
+//!     .target_size(100)
+//!     .seed(7);
+//! let mut solver = ParetoSearch::new(&problem, config)?;
+//! let outcome = solver.run(&problem, |progress, _solver| {
+//!     // Hook for logging or checkpointing: `serde_json::to_string(_solver)`.
+//!     assert!(progress.evaluations <= 20_000);
+//!     Control::Continue
+//! })?;
+//! let hv = hypervolume(&outcome.objectives(), &[1.1, 1.1])?;
+//! // The continuous front has hypervolume 1.21 - 1/3 = 0.876667.
+//! assert!(hv > 0.98 * (1.21 - 1.0 / 3.0), "hv = {hv}");
+//! # Ok::<(), moo_search::MooError>(())
+//! ```
+
+pub mod archive;
+pub mod dominance;
+pub mod error;
+pub mod indicators;
+pub mod nsga2;
+pub mod pareto_search;
+pub mod pattern_search;
+pub mod problem;
+pub mod problems;
+pub mod progress;
+mod variation;
+
+pub use archive::ParetoArchive;
+pub use error::MooError;
+pub use nsga2::{Nsga2, Nsga2Config, Outcome};
+pub use pareto_search::{Iterate, ParetoSearch, ParetoSearchConfig};
+pub use pattern_search::{
+    ConstraintHandling, PatternSearch, PatternState, PenalizedCost, PollBasis, PollOrder,
+};
+pub use problem::{EvalFailure, Evaluation, Point, Problem, check_bounds, evaluate_batch};
+pub use progress::{Control, Progress, StopReason};

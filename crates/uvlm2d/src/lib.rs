@@ -1,1 +1,58 @@
-//! Non-dimensional 2D extended unsteady vortex-lattice method for hovering flapping wings.
+//! Non-dimensional 2D extended unsteady vortex-lattice method (UVLM) for
+//! hovering flapping wings, after App. A of the flapmech paper and Nguyen et
+//! al. (2016).
+//!
+//! A thin, flat, rigid chord of unit length is split into `N` lumped-vortex
+//! panels (bound vortex at d/4, collocation point at 3d/4 of each panel); a
+//! trailing-edge vortex bound d/4 behind the TE is shed every step; Kelvin's
+//! theorem closes the system. The wake is free (every vortex convects with
+//! the velocity of all others) with a Vatistas n = 2 core that grows as
+//! r̃_c² = 4α_L(1/Re + a1|Γ̃|)t̃; old vortices are merged into a far-field
+//! circulation that still enters Kelvin's theorem. Forces come from the
+//! unsteady Bernoulli pressure jump, plus Polhamus leading-edge suction
+//! (factor η, rotated normal to the chord above α_c).
+//!
+//! The main call is [`solve`] with any [`Kinematics`] and a [`SolverConfig`]
+//! (all defaults from the paper). A complete hover run, the paper's standard
+//! case (fruit-fly pitch, sinusoidal sweep, φ0 = 125°, r_a = 3.7425, N = 20,
+//! N_t = 2, three cycles, means over the last):
+//!
+//! ```
+//! use uvlm2d::{solve, FruitFlyPitch, Hover, PitchRotation, SinusoidalSweep, SolverConfig};
+//!
+//! let kin = Hover::new(SinusoidalSweep::standard(), FruitFlyPitch::new(PitchRotation::Symmetric));
+//! let sol = solve(&kin, &SolverConfig::default())?;
+//! let means = sol.means();
+//! assert!(means.c_l > 1.0 && means.c_l < 2.5);
+//! // The last cycle at common instants, ready for the power model.
+//! let cycle = sol.last_cycle();
+//! assert_eq!(cycle.t.len(), cycle.c_h.len());
+//! assert_eq!(cycle.sweep_rate.len(), cycle.c_l.len());
+//! # Ok::<(), uvlm2d::UvlmError>(())
+//! ```
+//!
+//! Limits: the chord is rigid and flat, the flow 2D and inviscid apart from
+//! the core model; the LEV is modelled by suction analogy only (no leading-edge
+//! shedding); the force is evaluated at the step's instant with a backward
+//! difference for dΓ/dt, so the first step of an impulsive start carries the
+//! added-mass impulse. See `docs/parts/uvlm2d-conventions.md` for every sign
+//! convention.
+
+pub mod config;
+pub mod error;
+pub mod kernel;
+pub mod kinematics;
+pub mod output;
+pub mod solver;
+pub mod steady;
+
+pub use config::{SolverConfig, TeVortexPlacement, WakeLimit, WakeModel};
+pub use error::UvlmError;
+pub use kinematics::{
+    ConstantPitch, FruitFlyPitch, HarmonicPlungePitch, Hover, ImpulsiveStart, KinematicState,
+    Kinematics, PeriodicSpline, PitchProfile, PitchRotation, SampledSweep, Shifted,
+    SinusoidalSweep, SweepProfile,
+};
+pub use output::{CycleMeans, CycleView, History, Solution, WakeSnapshot};
+pub use solver::solve;
+pub use steady::{SteadyPlate, steady_flat_plate};

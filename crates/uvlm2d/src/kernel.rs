@@ -1,0 +1,582 @@
+//! Vortex-interaction kernels: SIMD with runtime CPU-feature dispatch (pulp).
+//!
+//! Every kernel evaluates the Vatistas n = 2 velocity
+//! `u = Γ/(2π) k̂ × Δr / √(|Δr|⁴ + r_c⁴)`. The code is written once against
+//! [`pulp::Simd`] and dispatched at run time to AVX-512, AVX2+FMA or scalar
+//! code, so a default build is fast on any x86-64 and correct everywhere.
+//! Results are identical for a given instruction set whatever the thread
+//! count (there is no threading inside a kernel).
+
+use std::f64::consts::TAU;
+
+use pulp::{Arch, Simd, WithSimd};
+
+/// Adds to `(ux, uz)` the velocity every wake vortex induces on every other,
+/// visiting each pair once and applying equal and opposite contributions.
+///
+/// `core2[i]` is the squared core radius r_c² of vortex i; a pair uses the
+/// mean r_c² of its two vortices, which keeps the interaction antisymmetric
+/// (so the wake's self-induction conserves linear impulse exactly).
+/// Outputs are overwritten. All slices must have the same length.
+///
+/// About 22 floating-point operations plus one reciprocal square root per
+/// pair.
+///
+/// # Panics
+/// If the slices do not all have the same length.
+pub fn wake_self_induction(
+    x: &[f64],
+    z: &[f64],
+    gamma: &[f64],
+    core2: &[f64],
+    ux: &mut [f64],
+    uz: &mut [f64],
+) {
+    self_induction_with(Arch::new(), x, z, gamma, core2, ux, uz);
+}
+
+pub(crate) fn self_induction_with(
+    arch: Arch,
+    x: &[f64],
+    z: &[f64],
+    gamma: &[f64],
+    core2: &[f64],
+    ux: &mut [f64],
+    uz: &mut [f64],
+) {
+    let n = x.len();
+    assert!(
+        z.len() == n && gamma.len() == n && core2.len() == n && ux.len() == n && uz.len() == n,
+        "wake arrays must have equal lengths"
+    );
+    ux.fill(0.0);
+    uz.fill(0.0);
+    dispatch(
+        arch,
+        SelfInduction {
+            x,
+            z,
+            gamma,
+            core2,
+            ux,
+            uz,
+        },
+    );
+    let s = 1.0 / TAU;
+    for v in ux.iter_mut().chain(uz.iter_mut()) {
+        *v *= s;
+    }
+}
+
+/// A kernel written once for every instruction set; `rsqrt` computes 1/√q.
+trait Kernel {
+    type Output;
+    fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) -> Self::Output;
+}
+
+/// Runs a kernel on the best instruction set of this CPU. On AVX-512 the
+/// reciprocal square root is the hardware 14-bit estimate refined by two
+/// Newton steps (relative error ~1e-16), which avoids the slow divider;
+/// elsewhere it is `1/sqrt(q)`.
+fn dispatch<K: Kernel>(arch: Arch, kernel: K) -> K::Output {
+    #[cfg(target_arch = "x86_64")]
+    if let Arch::V4(v4) = arch {
+        return v4.vectorize(V4Call { v4, kernel });
+    }
+    arch.dispatch(Generic(kernel))
+}
+
+struct Generic<K>(K);
+
+impl<K: Kernel> WithSimd for Generic<K> {
+    type Output = K::Output;
+
+    #[inline(always)]
+    fn with_simd<S: Simd>(self, simd: S) -> K::Output {
+        let one = simd.splat_f64s(1.0);
+        self.0.run(simd, |q| simd.div_f64s(one, simd.sqrt_f64s(q)))
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+struct V4Call<K> {
+    v4: pulp::x86::V4,
+    kernel: K,
+}
+
+#[cfg(target_arch = "x86_64")]
+impl<K: Kernel> pulp::NullaryFnOnce for V4Call<K> {
+    type Output = K::Output;
+
+    #[inline(always)]
+    fn call(self) -> K::Output {
+        use pulp::bytemuck::cast;
+        let v4 = self.v4;
+        let one = v4.splat_f64s(1.0);
+        let c1 = v4.splat_f64s(0.5);
+        let c2 = v4.splat_f64s(0.375);
+        let c3 = v4.splat_f64s(0.3125);
+        // y = y0 (1 − e)^{-1/2} with e = 1 − q y0², expanded to fourth order:
+        // |e| ≤ 2⁻¹³ for the 14-bit estimate, so the remainder (35/128)e⁴ is
+        // below 1e-16 and the result is correctly rounded to ~1 ulp.
+        let rsqrt = |q: pulp::f64x8| {
+            let y0: pulp::f64x8 = cast(v4.avx512f._mm512_rsqrt14_pd(cast(q)));
+            let e = v4.mul_add_e_f64s(v4.neg_f64s(q), v4.mul_f64s(y0, y0), one);
+            let p = v4.mul_add_e_f64s(e, v4.mul_add_e_f64s(e, c3, c2), c1);
+            v4.mul_add_e_f64s(v4.mul_f64s(y0, e), p, y0)
+        };
+        self.kernel.run(v4, rsqrt)
+    }
+}
+
+struct SelfInduction<'a> {
+    x: &'a [f64],
+    z: &'a [f64],
+    gamma: &'a [f64],
+    core2: &'a [f64],
+    ux: &'a mut [f64],
+    uz: &'a mut [f64],
+}
+
+impl Kernel for SelfInduction<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) {
+        let Self {
+            x,
+            z,
+            gamma,
+            core2,
+            ux,
+            uz,
+        } = self;
+        let n = x.len();
+        let lanes = core::mem::size_of::<S::f64s>() / core::mem::size_of::<f64>();
+        // When every array has the same alignment phase, start each row's
+        // vector loop on a vector boundary so that no load or store splits a
+        // cache line (the wake storage in the solver guarantees this).
+        let phase = |p: *const f64| (p as usize / core::mem::size_of::<f64>()) % lanes;
+        let p0 = phase(x.as_ptr());
+        let aligned = [
+            z.as_ptr(),
+            gamma.as_ptr(),
+            core2.as_ptr(),
+            ux.as_ptr(),
+            uz.as_ptr(),
+        ]
+        .iter()
+        .all(|&p| phase(p) == p0);
+        let half = simd.splat_f64s(0.5);
+        for i in 0..n {
+            let (xi, zi, gi, ci) = (x[i], z[i], gamma[i], core2[i]);
+            let start = i + 1;
+            let head = if aligned {
+                ((lanes - (p0 + start) % lanes) % lanes).min(n - start)
+            } else {
+                0
+            };
+            let mut sx = 0.0;
+            let mut sz = 0.0;
+            let scalar = |k: usize, ux: &mut [f64], uz: &mut [f64], sx: &mut f64, sz: &mut f64| {
+                let dx = x[k] - xi;
+                let dz = z[k] - zi;
+                let r2 = dx * dx + dz * dz;
+                let s = 0.5 * (ci + core2[k]);
+                let inv = 1.0 / (r2 * r2 + s * s).sqrt();
+                let tx = dz * inv;
+                let tz = dx * inv;
+                ux[k] -= gi * tx;
+                uz[k] += gi * tz;
+                *sx += gamma[k] * tx;
+                *sz -= gamma[k] * tz;
+            };
+            for k in start..start + head {
+                scalar(k, ux, uz, &mut sx, &mut sz);
+            }
+            let body = start + head;
+            let (xh, _) = S::as_simd_f64s(&x[body..]);
+            let (zh, _) = S::as_simd_f64s(&z[body..]);
+            let (gh, _) = S::as_simd_f64s(&gamma[body..]);
+            let (ch, _) = S::as_simd_f64s(&core2[body..]);
+            let nv = xh.len();
+            {
+                let (uxh, _) = S::as_mut_simd_f64s(&mut ux[body..]);
+                let (uzh, _) = S::as_mut_simd_f64s(&mut uz[body..]);
+                let vxi = simd.splat_f64s(xi);
+                let vzi = simd.splat_f64s(zi);
+                let vgi = simd.splat_f64s(gi);
+                let vngi = simd.splat_f64s(-gi);
+                let vhci = simd.splat_f64s(0.5 * ci);
+                let mut acc_x = simd.splat_f64s(0.0);
+                let mut acc_z = simd.splat_f64s(0.0);
+                for k in 0..nv {
+                    let dx = simd.sub_f64s(xh[k], vxi);
+                    let dz = simd.sub_f64s(zh[k], vzi);
+                    let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
+                    let s = simd.mul_add_e_f64s(ch[k], half, vhci);
+                    let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(s, s));
+                    let inv = rsqrt(q);
+                    let tx = simd.mul_f64s(dz, inv);
+                    let tz = simd.mul_f64s(dx, inv);
+                    // Velocity at k from i: Γ_i (−dz, dx)/√q; at i from k: Γ_k (dz, −dx)/√q.
+                    uxh[k] = simd.mul_add_e_f64s(vngi, tx, uxh[k]);
+                    uzh[k] = simd.mul_add_e_f64s(vgi, tz, uzh[k]);
+                    acc_x = simd.mul_add_e_f64s(gh[k], tx, acc_x);
+                    acc_z = simd.mul_add_e_f64s(simd.neg_f64s(gh[k]), tz, acc_z);
+                }
+                sx += simd.reduce_sum_f64s(acc_x);
+                sz += simd.reduce_sum_f64s(acc_z);
+            }
+            for k in body + nv * lanes..n {
+                scalar(k, ux, uz, &mut sx, &mut sz);
+            }
+            ux[i] += sx;
+            uz[i] += sz;
+        }
+    }
+}
+
+/// Velocity induced at the point `(px, pz)` (which has no core) by all wake
+/// vortices, each with its own core `core2[k]` = r_c².
+#[must_use]
+pub fn wake_at_point(
+    px: f64,
+    pz: f64,
+    x: &[f64],
+    z: &[f64],
+    gamma: &[f64],
+    core2: &[f64],
+) -> (f64, f64) {
+    at_point_with(Arch::new(), px, pz, x, z, gamma, core2)
+}
+
+pub(crate) fn at_point_with(
+    arch: Arch,
+    px: f64,
+    pz: f64,
+    x: &[f64],
+    z: &[f64],
+    gamma: &[f64],
+    core2: &[f64],
+) -> (f64, f64) {
+    let (u, w) = dispatch(
+        arch,
+        AtPoint {
+            px,
+            pz,
+            x,
+            z,
+            gamma,
+            core2,
+        },
+    );
+    (u / TAU, w / TAU)
+}
+
+struct AtPoint<'a> {
+    px: f64,
+    pz: f64,
+    x: &'a [f64],
+    z: &'a [f64],
+    gamma: &'a [f64],
+    core2: &'a [f64],
+}
+
+impl Kernel for AtPoint<'_> {
+    type Output = (f64, f64);
+
+    #[inline(always)]
+    fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) -> (f64, f64) {
+        let Self {
+            px,
+            pz,
+            x,
+            z,
+            gamma,
+            core2,
+        } = self;
+        let (xh, xt) = S::as_simd_f64s(x);
+        let (zh, zt) = S::as_simd_f64s(z);
+        let (gh, gt) = S::as_simd_f64s(gamma);
+        let (ch, ct) = S::as_simd_f64s(core2);
+        let vpx = simd.splat_f64s(px);
+        let vpz = simd.splat_f64s(pz);
+        let mut ax = simd.splat_f64s(0.0);
+        let mut az = simd.splat_f64s(0.0);
+        for k in 0..xh.len() {
+            // Δr = P − r_k; u = Γ (−Δz, Δx)/√(|Δr|⁴ + r_c⁴).
+            let dx = simd.sub_f64s(vpx, xh[k]);
+            let dz = simd.sub_f64s(vpz, zh[k]);
+            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
+            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(ch[k], ch[k]));
+            let ginv = simd.mul_f64s(gh[k], rsqrt(q));
+            ax = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, ax);
+            az = simd.mul_add_e_f64s(dx, ginv, az);
+        }
+        let mut sx = simd.reduce_sum_f64s(ax);
+        let mut sz = simd.reduce_sum_f64s(az);
+        for k in 0..xt.len() {
+            let dx = px - xt[k];
+            let dz = pz - zt[k];
+            let r2 = dx * dx + dz * dz;
+            let ginv = gt[k] / (r2 * r2 + ct[k] * ct[k]).sqrt();
+            sx -= dz * ginv;
+            sz += dx * ginv;
+        }
+        (sx, sz)
+    }
+}
+
+/// Adds to `(ux, uz)` the velocity that a point vortex of circulation
+/// `gamma` at `(px, pz)` induces on each wake vortex, smoothed by the
+/// receiving vortex's own core `core2[k]` (so a bound–wake pair interacts
+/// with one core in both directions).
+#[allow(clippy::too_many_arguments)]
+pub fn point_vortex_on_wake(
+    px: f64,
+    pz: f64,
+    gamma: f64,
+    x: &[f64],
+    z: &[f64],
+    core2: &[f64],
+    ux: &mut [f64],
+    uz: &mut [f64],
+) {
+    on_wake_with(Arch::new(), px, pz, gamma, x, z, core2, ux, uz);
+}
+
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn on_wake_with(
+    arch: Arch,
+    px: f64,
+    pz: f64,
+    gamma: f64,
+    x: &[f64],
+    z: &[f64],
+    core2: &[f64],
+    ux: &mut [f64],
+    uz: &mut [f64],
+) {
+    dispatch(
+        arch,
+        OnWake {
+            px,
+            pz,
+            gamma: gamma / TAU,
+            x,
+            z,
+            core2,
+            ux,
+            uz,
+        },
+    );
+}
+
+struct OnWake<'a> {
+    px: f64,
+    pz: f64,
+    gamma: f64,
+    x: &'a [f64],
+    z: &'a [f64],
+    core2: &'a [f64],
+    ux: &'a mut [f64],
+    uz: &'a mut [f64],
+}
+
+impl Kernel for OnWake<'_> {
+    type Output = ();
+
+    #[inline(always)]
+    fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) {
+        let Self {
+            px,
+            pz,
+            gamma,
+            x,
+            z,
+            core2,
+            ux,
+            uz,
+        } = self;
+        let (xh, xt) = S::as_simd_f64s(x);
+        let (zh, zt) = S::as_simd_f64s(z);
+        let (ch, ct) = S::as_simd_f64s(core2);
+        let (uxh, uxt) = S::as_mut_simd_f64s(ux);
+        let (uzh, uzt) = S::as_mut_simd_f64s(uz);
+        let vpx = simd.splat_f64s(px);
+        let vpz = simd.splat_f64s(pz);
+        let vg = simd.splat_f64s(gamma);
+        for k in 0..xh.len() {
+            // Δr = r_k − P; u_k = Γ (−Δz, Δx)/√(|Δr|⁴ + r_c,k⁴).
+            let dx = simd.sub_f64s(xh[k], vpx);
+            let dz = simd.sub_f64s(zh[k], vpz);
+            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
+            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(ch[k], ch[k]));
+            let ginv = simd.mul_f64s(vg, rsqrt(q));
+            uxh[k] = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, uxh[k]);
+            uzh[k] = simd.mul_add_e_f64s(dx, ginv, uzh[k]);
+        }
+        for k in 0..xt.len() {
+            let dx = xt[k] - px;
+            let dz = zt[k] - pz;
+            let r2 = dx * dx + dz * dz;
+            let ginv = gamma / (r2 * r2 + ct[k] * ct[k]).sqrt();
+            uxt[k] -= dz * ginv;
+            uzt[k] += dx * ginv;
+        }
+    }
+}
+
+/// Calibration kernel for benchmarks: `iterations` rounds of twelve
+/// independent fused multiply-adds on full-width SIMD vectors of the
+/// dispatched instruction set. Returns a checksum (to defeat dead-code
+/// elimination) and the number of floating-point operations done (2 per
+/// lane per FMA), so `flops / time` measures the machine's FMA-bound rate.
+/// Pass an opaque `seed` (e.g. through `std::hint::black_box`) so the
+/// compiler cannot evaluate the loop at compile time.
+#[must_use]
+pub fn fma_probe(iterations: usize, seed: f64) -> (f64, u64) {
+    dispatch(Arch::new(), FmaProbe(iterations, seed))
+}
+
+struct FmaProbe(usize, f64);
+
+impl Kernel for FmaProbe {
+    type Output = (f64, u64);
+
+    #[inline(always)]
+    fn run<S: Simd>(self, simd: S, _rsqrt: impl Fn(S::f64s) -> S::f64s) -> (f64, u64) {
+        let lanes = core::mem::size_of::<S::f64s>() / core::mem::size_of::<f64>();
+        let a = simd.splat_f64s(0.999_999_9);
+        let b = simd.splat_f64s(1e-7);
+        let mut acc = [simd.splat_f64s(0.0); 12];
+        for (j, v) in acc.iter_mut().enumerate() {
+            *v = simd.splat_f64s(self.1 + j as f64);
+        }
+        for _ in 0..self.0 {
+            for v in acc.iter_mut() {
+                *v = simd.mul_add_e_f64s(*v, a, b);
+            }
+        }
+        let mut sum = simd.splat_f64s(0.0);
+        for v in acc {
+            sum = simd.add_f64s(sum, v);
+        }
+        (simd.reduce_sum_f64s(sum), (self.0 * 12 * lanes * 2) as u64)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn naive(x: &[f64], z: &[f64], g: &[f64], c2: &[f64]) -> (Vec<f64>, Vec<f64>) {
+        let n = x.len();
+        let mut ux = vec![0.0; n];
+        let mut uz = vec![0.0; n];
+        for k in 0..n {
+            for i in 0..n {
+                if i == k {
+                    continue;
+                }
+                let dx = x[k] - x[i];
+                let dz = z[k] - z[i];
+                let r2 = dx * dx + dz * dz;
+                let s = 0.5 * (c2[i] + c2[k]);
+                let f = g[i] / (TAU * (r2 * r2 + s * s).sqrt());
+                ux[k] -= dz * f;
+                uz[k] += dx * f;
+            }
+        }
+        (ux, uz)
+    }
+
+    #[test]
+    fn pair_kernel_matches_the_direct_double_sum() {
+        // Oracle: the O(n²) double loop written from the formula.
+        for n in [1usize, 2, 7, 8, 9, 33, 100] {
+            let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin() * 3.0).collect();
+            let z: Vec<f64> = (0..n).map(|i| (i as f64 * 0.91).cos()).collect();
+            let g: Vec<f64> = (0..n).map(|i| 0.1 * (i as f64 * 1.3).sin()).collect();
+            let c2: Vec<f64> = (0..n).map(|i| 1e-3 * i as f64).collect();
+            let mut ux = vec![0.0; n];
+            let mut uz = vec![0.0; n];
+            wake_self_induction(&x, &z, &g, &c2, &mut ux, &mut uz);
+            let (ex, ez) = naive(&x, &z, &g, &c2);
+            for k in 0..n {
+                assert!((ux[k] - ex[k]).abs() < 1e-12 * (1.0 + ex[k].abs()));
+                assert!((uz[k] - ez[k]).abs() < 1e-12 * (1.0 + ez[k].abs()));
+            }
+            // Equal and opposite pair forces: Σ Γ_k u_k = 0 (impulse conserved).
+            let px: f64 = (0..n).map(|k| g[k] * ux[k]).sum();
+            let pz: f64 = (0..n).map(|k| g[k] * uz[k]).sum();
+            assert!(px.abs() < 1e-13 && pz.abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn aligned_rows_take_the_same_path_to_the_same_answer() {
+        // All arrays on one 64-byte alignment phase exercises the scalar
+        // row heads in front of the aligned vector body.
+        fn aligned(n: usize, f: impl Fn(usize) -> f64) -> (Vec<f64>, usize) {
+            let mut v = vec![0.0; n + 8];
+            let off = v.as_ptr().align_offset(64).min(8);
+            for i in 0..n {
+                v[off + i] = f(i);
+            }
+            (v, off)
+        }
+        for n in [3usize, 8, 17, 64, 131] {
+            let (x, ox) = aligned(n, |i| (i as f64 * 0.37).sin() * 3.0);
+            let (z, oz) = aligned(n, |i| (i as f64 * 0.91).cos());
+            let (g, og) = aligned(n, |i| 0.1 * (i as f64 * 1.3).sin());
+            let (c, oc) = aligned(n, |i| 1e-3 * i as f64);
+            let (mut ux, oux) = aligned(n, |_| 0.0);
+            let (mut uz, ouz) = aligned(n, |_| 0.0);
+            let (xs, zs, gs, cs) = (
+                &x[ox..ox + n],
+                &z[oz..oz + n],
+                &g[og..og + n],
+                &c[oc..oc + n],
+            );
+            wake_self_induction(xs, zs, gs, cs, &mut ux[oux..oux + n], &mut uz[ouz..ouz + n]);
+            let (ex, ez) = naive(xs, zs, gs, cs);
+            for k in 0..n {
+                assert!((ux[oux + k] - ex[k]).abs() < 1e-12 * (1.0 + ex[k].abs()));
+                assert!((uz[ouz + k] - ez[k]).abs() < 1e-12 * (1.0 + ez[k].abs()));
+            }
+        }
+    }
+
+    #[test]
+    fn point_kernels_match_the_formula() {
+        let n = 21;
+        let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64 * 0.1).collect();
+        let z: Vec<f64> = (0..n).map(|i| (i as f64).sin() * 0.2).collect();
+        let g: Vec<f64> = (0..n).map(|i| 0.01 * i as f64 - 0.1).collect();
+        let c2: Vec<f64> = (0..n).map(|i| 1e-2 * i as f64).collect();
+        let (u, w) = wake_at_point(0.3, -0.2, &x, &z, &g, &c2);
+        let mut eu = 0.0;
+        let mut ew = 0.0;
+        for k in 0..n {
+            let dx = 0.3 - x[k];
+            let dz = -0.2 - z[k];
+            let r2 = dx * dx + dz * dz;
+            let f = g[k] / (TAU * (r2 * r2 + c2[k] * c2[k]).sqrt());
+            eu -= dz * f;
+            ew += dx * f;
+        }
+        assert!((u - eu).abs() < 1e-14 && (w - ew).abs() < 1e-14);
+        let mut ux = vec![0.0; n];
+        let mut uz = vec![0.0; n];
+        point_vortex_on_wake(0.3, -0.2, 0.7, &x, &z, &c2, &mut ux, &mut uz);
+        for k in 0..n {
+            let dx = x[k] - 0.3;
+            let dz = z[k] + 0.2;
+            let r2 = dx * dx + dz * dz;
+            let f = 0.7 / (TAU * (r2 * r2 + c2[k] * c2[k]).sqrt());
+            assert!((ux[k] + dz * f).abs() < 1e-14 && (uz[k] - dx * f).abs() < 1e-14);
+        }
+    }
+}

@@ -1,0 +1,116 @@
+//! Prescribed chord motion: the [`Kinematics`] trait and the stock profiles.
+//!
+//! All quantities are non-dimensional (chord 1, reference speed 1). The
+//! inertial frame has X along the stroke (horizontal) and Z up; α is the angle
+//! of the chord to +X measured counter-clockwise, with the unit vector
+//! `(cos α, sin α)` pointing from the pitch axis towards the leading edge. A
+//! wing moving in +X with 0 < α < π/2 therefore leads with its leading edge
+//! and produces positive lift.
+
+mod fruitfly;
+mod harmonic;
+mod hover;
+mod impulsive;
+mod spline;
+
+use serde::{Deserialize, Serialize};
+
+pub use fruitfly::{FruitFlyPitch, PitchRotation};
+pub use harmonic::HarmonicPlungePitch;
+pub use hover::{ConstantPitch, Hover, PitchProfile, SampledSweep, SinusoidalSweep, SweepProfile};
+pub use impulsive::ImpulsiveStart;
+pub use spline::PeriodicSpline;
+
+/// State of the chord at one instant, all in the inertial frame.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct KinematicState {
+    /// Horizontal position of the pitch axis.
+    pub x: f64,
+    /// Vertical position of the pitch axis.
+    pub z: f64,
+    /// Horizontal velocity of the pitch axis (the sweep velocity Ω̃).
+    pub u: f64,
+    /// Vertical velocity of the pitch axis (stroke deviation).
+    pub w: f64,
+    /// Horizontal acceleration of the pitch axis (Ω̃'), reported for the
+    /// power model; the aerodynamics do not use it.
+    pub du: f64,
+    /// Chord angle α (radians, counter-clockwise from +X, LE side).
+    pub alpha: f64,
+    /// Pitch rate dα/dt̃.
+    pub alpha_dot: f64,
+}
+
+impl KinematicState {
+    /// True when every field is finite.
+    #[must_use]
+    pub fn is_finite(&self) -> bool {
+        [
+            self.x,
+            self.z,
+            self.u,
+            self.w,
+            self.du,
+            self.alpha,
+            self.alpha_dot,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+    }
+}
+
+/// A prescribed rigid motion of the chord. Implement it to drive the solver
+/// with your own kinematics.
+///
+/// Positions must be consistent with the velocities (`x' = u`, `z' = w`,
+/// `α' = α̇`): the solver takes positions for the geometry and velocities for
+/// the boundary condition.
+pub trait Kinematics {
+    /// The state at non-dimensional time `t ≥ 0`.
+    fn state(&self, t: f64) -> KinematicState;
+    /// The reference speed Ω̃_max that sets the time step
+    /// `δt̃ = (d̃/Ω̃_max)/N_t`; must be finite and positive.
+    fn reference_speed(&self) -> f64;
+    /// The period, if the motion is periodic (then cycle means are taken over
+    /// whole periods and wake truncation by cycles applies).
+    fn period(&self) -> Option<f64>;
+}
+
+impl<K: Kinematics + ?Sized> Kinematics for &K {
+    fn state(&self, t: f64) -> KinematicState {
+        (**self).state(t)
+    }
+    fn reference_speed(&self) -> f64 {
+        (**self).reference_speed()
+    }
+    fn period(&self) -> Option<f64> {
+        (**self).period()
+    }
+}
+
+/// Wraps kinematics and shifts the inertial frame by a constant offset; the
+/// aerodynamics must not change (a test of translation invariance).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Shifted<K> {
+    /// The wrapped kinematics.
+    pub inner: K,
+    /// Horizontal offset of the frame.
+    pub dx: f64,
+    /// Vertical offset of the frame.
+    pub dz: f64,
+}
+
+impl<K: Kinematics> Kinematics for Shifted<K> {
+    fn state(&self, t: f64) -> KinematicState {
+        let mut s = self.inner.state(t);
+        s.x += self.dx;
+        s.z += self.dz;
+        s
+    }
+    fn reference_speed(&self) -> f64 {
+        self.inner.reference_speed()
+    }
+    fn period(&self) -> Option<f64> {
+        self.inner.period()
+    }
+}

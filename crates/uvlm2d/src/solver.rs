@@ -1,0 +1,452 @@
+//! The time-marching solver.
+
+use std::f64::consts::TAU;
+
+use faer::Mat;
+use faer::linalg::solvers::DenseSolveCore;
+use pulp::Arch;
+
+use crate::config::{SolverConfig, TeVortexPlacement, WakeLimit, WakeModel};
+use crate::error::UvlmError;
+use crate::kernel::{at_point_with, on_wake_with, self_induction_with};
+use crate::kinematics::Kinematics;
+use crate::output::{History, Solution, WakeSnapshot};
+
+/// Inverse of the body-frame influence matrix of the flat plate, rows
+/// 0..N the normal velocity at the collocation points from unit vortices at
+/// the N bound vortices and the trailing-edge vortex, row N Kelvin's theorem.
+/// It depends only on N (the chord is rigid and flat), so it is built once
+/// per solve.
+pub(crate) fn influence_inverse(n: usize, xi_te: f64) -> Vec<f64> {
+    let d = 1.0 / n as f64;
+    let xi_vortex = |i: usize| {
+        if i < n { (i as f64 + 0.25) * d } else { xi_te }
+    };
+    let a = Mat::<f64>::from_fn(n + 1, n + 1, |j, i| {
+        if j == n {
+            1.0
+        } else {
+            let xc = (j as f64 + 0.75) * d;
+            1.0 / (TAU * (xi_vortex(i) - xc))
+        }
+    });
+    let inv = a.partial_piv_lu().inverse();
+    let mut out = Vec::with_capacity((n + 1) * (n + 1));
+    for j in 0..=n {
+        for i in 0..=n {
+            out.push(inv[(j, i)]);
+        }
+    }
+    out
+}
+
+/// A fixed-capacity `f64` array whose first element sits on a 64-byte
+/// boundary, so that every wake array has the same SIMD alignment phase and
+/// the pair kernel never splits a cache line. Never reallocates.
+struct AlignedVec {
+    data: Vec<f64>,
+    off: usize,
+    len: usize,
+}
+
+impl AlignedVec {
+    fn with_capacity(cap: usize) -> Self {
+        let data = vec![0.0; cap + 8];
+        let off = data.as_ptr().align_offset(64).min(8);
+        Self { data, off, len: 0 }
+    }
+    fn as_slice(&self) -> &[f64] {
+        &self.data[self.off..self.off + self.len]
+    }
+    fn as_mut_slice(&mut self) -> &mut [f64] {
+        &mut self.data[self.off..self.off + self.len]
+    }
+    fn push(&mut self, v: f64) {
+        self.data[self.off + self.len] = v;
+        self.len += 1;
+    }
+    fn drain_front(&mut self, k: usize) {
+        let (a, b) = (self.off, self.off + self.len);
+        self.data.copy_within(a + k..b, a);
+        self.len -= k;
+    }
+}
+
+/// Structure-of-arrays wake storage, preallocated to its final size so the
+/// time loop never allocates.
+struct Wake {
+    x: AlignedVec,
+    z: AlignedVec,
+    gamma: AlignedVec,
+    core2: AlignedVec,
+    growth: AlignedVec,
+    ux: AlignedVec,
+    uz: AlignedVec,
+    far: f64,
+}
+
+impl Wake {
+    fn with_capacity(n: usize) -> Self {
+        let v = || AlignedVec::with_capacity(n);
+        Self {
+            x: v(),
+            z: v(),
+            gamma: v(),
+            core2: v(),
+            growth: v(),
+            ux: v(),
+            uz: v(),
+            far: 0.0,
+        }
+    }
+    fn len(&self) -> usize {
+        self.x.len
+    }
+    fn push(&mut self, x: f64, z: f64, gamma: f64, growth: f64) {
+        self.x.push(x);
+        self.z.push(z);
+        self.gamma.push(gamma);
+        self.core2.push(0.0);
+        self.growth.push(growth);
+        self.ux.push(0.0);
+        self.uz.push(0.0);
+    }
+    /// Merges the `k` oldest vortices into the far-field circulation.
+    fn merge_oldest(&mut self, k: usize) {
+        self.far += self.gamma.as_slice()[..k].iter().sum::<f64>();
+        for v in [
+            &mut self.x,
+            &mut self.z,
+            &mut self.gamma,
+            &mut self.core2,
+            &mut self.growth,
+            &mut self.ux,
+            &mut self.uz,
+        ] {
+            v.drain_front(k);
+        }
+    }
+    fn snapshot(&self, step: usize, t: f64) -> WakeSnapshot {
+        WakeSnapshot {
+            step,
+            t,
+            x: self.x.as_slice().to_vec(),
+            z: self.z.as_slice().to_vec(),
+            gamma: self.gamma.as_slice().to_vec(),
+            core2: self.core2.as_slice().to_vec(),
+            far_gamma: self.far,
+        }
+    }
+}
+
+/// Time-step plan derived from the kinematics and the configuration.
+struct Plan {
+    dt: f64,
+    steps: usize,
+    steps_per_cycle: Option<usize>,
+    period: Option<f64>,
+    wake_cap: usize,
+}
+
+fn plan<K: Kinematics + ?Sized>(kin: &K, cfg: &SolverConfig) -> Result<Plan, UvlmError> {
+    let vref = kin.reference_speed();
+    if !(vref.is_finite() && vref > 0.0) {
+        return Err(UvlmError::BadReferenceSpeed(vref));
+    }
+    let d = 1.0 / cfg.panels as f64;
+    let dt_nominal = d / vref / cfg.time_divisor as f64;
+    let period = kin.period();
+    let too_many = |needed: f64| UvlmError::TooManySteps {
+        needed: if needed.is_finite() && needed < usize::MAX as f64 {
+            needed as usize
+        } else {
+            usize::MAX
+        },
+        limit: cfg.max_steps,
+    };
+    let (dt, steps, spc) = match period {
+        Some(p) => {
+            if !(p.is_finite() && p > 0.0) {
+                return Err(UvlmError::InvalidParameter {
+                    name: "period",
+                    value: p,
+                    reason: "the kinematics' period must be finite and > 0",
+                });
+            }
+            let spc_f = (p / dt_nominal).ceil();
+            if spc_f > cfg.max_steps as f64 {
+                return Err(too_many(spc_f));
+            }
+            let spc = (spc_f as usize).max(1);
+            let dt = p / spc as f64;
+            let steps_f = match cfg.duration {
+                Some(dur) => (dur / dt).round(),
+                None => (cfg.cycles * spc as f64).round(),
+            };
+            if steps_f > cfg.max_steps as f64 {
+                return Err(too_many(steps_f));
+            }
+            (dt, (steps_f as usize).max(1), Some(spc))
+        }
+        None => {
+            let dur = cfg.duration.ok_or(UvlmError::MissingDuration)?;
+            let steps_f = (dur / dt_nominal).round();
+            if steps_f > cfg.max_steps as f64 {
+                return Err(too_many(steps_f));
+            }
+            (dt_nominal, (steps_f as usize).max(1), None)
+        }
+    };
+    let wake_cap = match (cfg.wake_limit, spc) {
+        (WakeLimit::Cycles(c), Some(m)) => ((c * m as f64).round() as usize).max(1),
+        (WakeLimit::Vortices(v), _) => v,
+        _ => steps,
+    }
+    .min(steps);
+    Ok(Plan {
+        dt,
+        steps,
+        steps_per_cycle: spc,
+        period,
+        wake_cap,
+    })
+}
+
+/// Runs the extended 2D UVLM for the given kinematics and configuration.
+///
+/// The solve is self-contained (no global state), so it can be called from
+/// many threads at once; its result depends only on its inputs and the
+/// instruction set the CPU dispatches to. All storage is allocated before
+/// the time loop (only opt-in wake snapshots allocate inside it).
+///
+/// # Errors
+/// Invalid configuration or kinematics (see [`UvlmError`]), or a solution
+/// that becomes non-finite.
+pub fn solve<K: Kinematics + ?Sized>(kin: &K, cfg: &SolverConfig) -> Result<Solution, UvlmError> {
+    cfg.validate()?;
+    let plan = plan(kin, cfg)?;
+    let arch = Arch::new();
+    let n = cfg.panels;
+    let d = 1.0 / n as f64;
+    let dt = plan.dt;
+    let a = cfg.pivot;
+    let xi_b: Vec<f64> = (0..n).map(|i| (i as f64 + 0.25) * d).collect();
+    let xi_c: Vec<f64> = (0..n).map(|j| (j as f64 + 0.75) * d).collect();
+    let xi_te = 1.0
+        + match cfg.te_vortex {
+            TeVortexPlacement::QuarterPanel => 0.25 * d,
+            TeVortexPlacement::QuarterStep => 0.25 * d / cfg.time_divisor as f64,
+        };
+    let ainv = influence_inverse(n, xi_te);
+    let vref = kin.reference_speed();
+    // Normal velocity at the LE panel vortex per unit circulation of the
+    // other bound vortices (all on the chord line, so purely normal).
+    let les_coef: Vec<f64> = (1..=n)
+        .map(|i| {
+            let xi = if i < n { xi_b[i] } else { xi_te };
+            1.0 / (TAU * (xi - xi_b[0]))
+        })
+        .collect();
+    let growth_base = 4.0 * cfg.lamb;
+    let inv_re = 1.0 / cfg.reynolds;
+
+    let mut wake = Wake::with_capacity(plan.wake_cap + 1);
+    let mut hist = History::with_capacity(plan.steps);
+    let mut snapshots = Vec::new();
+    let mut rhs = vec![0.0; n + 1];
+    let mut gam = vec![0.0; n + 1];
+    let mut gam_prev = vec![0.0; n];
+    let mut qx = vec![0.0; n];
+
+    for step in 0..plan.steps {
+        let t = (step + 1) as f64 * dt;
+        let s = kin.state(t);
+        if !s.is_finite() {
+            return Err(UvlmError::NonFiniteKinematics { t });
+        }
+        let (sa, ca) = s.alpha.sin_cos();
+        let (nx, nz) = (-sa, ca);
+        let (lex, lez) = (s.x + a * ca, s.z + a * sa);
+        let point = |xi: f64| (lex - xi * ca, lez - xi * sa);
+        let vn0 = s.u * nx + s.w * nz;
+        let vt0 = s.u * ca + s.w * sa;
+        let wake_sum = wake.gamma.as_slice().iter().sum::<f64>() + wake.far;
+
+        // Boundary condition at the collocation points.
+        for j in 0..n {
+            let (px, pz) = point(xi_c[j]);
+            let (uw, ww) = if wake.len() > 0 {
+                at_point_with(
+                    arch,
+                    px,
+                    pz,
+                    wake.x.as_slice(),
+                    wake.z.as_slice(),
+                    wake.gamma.as_slice(),
+                    wake.core2.as_slice(),
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            rhs[j] = vn0 + s.alpha_dot * (a - xi_c[j]) - (uw * nx + ww * nz);
+            qx[j] = uw * ca + ww * sa - vt0;
+        }
+        rhs[n] = -wake_sum;
+        for (j, g) in gam.iter_mut().enumerate() {
+            let row = &ainv[j * (n + 1)..(j + 1) * (n + 1)];
+            *g = row.iter().zip(&rhs).map(|(m, r)| m * r).sum();
+        }
+
+        // Unsteady Bernoulli: ΔC_p,j = 2[Q_x Γ_j/d − Σ_{i≤j} dΓ_i/dt], with
+        // x̂ pointing to the LE, so the panel force along n̂ is −ΔC_p,j d.
+        let mut cum = 0.0;
+        let mut cf = 0.0;
+        let mut cf_unsteady = 0.0;
+        let mut cm = 0.0;
+        for j in 0..n {
+            cum += (gam[j] - gam_prev[j]) / dt;
+            let f_unst = 2.0 * d * cum;
+            let f = -2.0 * qx[j] * gam[j] + f_unst;
+            cf += f;
+            cf_unsteady += f_unst;
+            cm += (a - xi_b[j]) * f;
+        }
+
+        // Leading-edge suction from Kutta–Joukowski on the LE panel vortex.
+        let c_les = {
+            let (px, pz) = point(xi_b[0]);
+            let (uw, ww) = if wake.len() > 0 {
+                at_point_with(
+                    arch,
+                    px,
+                    pz,
+                    wake.x.as_slice(),
+                    wake.z.as_slice(),
+                    wake.gamma.as_slice(),
+                    wake.core2.as_slice(),
+                )
+            } else {
+                (0.0, 0.0)
+            };
+            let bound: f64 = les_coef.iter().zip(&gam[1..]).map(|(c, g)| c * g).sum();
+            let q_y = bound + uw * nx + ww * nz - (vn0 + s.alpha_dot * (a - xi_b[0]));
+            2.0 * q_y * gam[0]
+        };
+        let eta = cfg.les_factor;
+        let alpha_eff = ca.abs().min(1.0).acos();
+        let (cf_net, c_chord) = if alpha_eff > cfg.les_critical_angle {
+            (cf + eta * ca.signum() * c_les.abs(), 0.0)
+        } else {
+            (cf, eta * c_les)
+        };
+        let cx = -cf_net * sa + c_chord * ca;
+        let cz = cf_net * ca + c_chord * sa;
+        // sign(0) = 0: at a stroke reversal the drag direction is undefined,
+        // and a sweep speed at round-off level must not flip it at random.
+        let sgn = if s.u.abs() <= 1e-8 * vref {
+            0.0
+        } else {
+            s.u.signum()
+        };
+        let c_d = -sgn * cx;
+
+        // Linear impulse Σ Γ (Z, −X) of bound, TE and wake vortices.
+        let (mut ix, mut iz) = (0.0, 0.0);
+        for j in 0..n {
+            let (px, pz) = point(xi_b[j]);
+            ix += gam[j] * pz;
+            iz -= gam[j] * px;
+        }
+        let (tex, tez) = point(xi_te);
+        ix += gam[n] * tez;
+        iz -= gam[n] * tex;
+        for ((g, x), z) in wake
+            .gamma
+            .as_slice()
+            .iter()
+            .zip(wake.x.as_slice())
+            .zip(wake.z.as_slice())
+        {
+            ix += g * z;
+            iz -= g * x;
+        }
+
+        if !(cf_net.is_finite() && c_les.is_finite() && cm.is_finite()) {
+            return Err(UvlmError::Diverged { step, t });
+        }
+        hist.t.push(t);
+        hist.sweep.push(s.u);
+        hist.sweep_rate.push(s.du);
+        hist.alpha.push(s.alpha);
+        hist.c_l.push(cz);
+        hist.c_d.push(c_d);
+        hist.c_h.push(cx);
+        hist.c_f.push(cf_net);
+        hist.c_les.push(c_les);
+        hist.c_m.push(cm);
+        hist.c_f_unsteady.push(cf_unsteady);
+        hist.gamma_bound.push(gam[..n].iter().sum());
+        hist.gamma_te.push(gam[n]);
+        hist.gamma_wake.push(wake_sum);
+        hist.impulse_x.push(ix);
+        hist.impulse_z.push(iz);
+        gam_prev.copy_from_slice(&gam[..n]);
+
+        // Shed the trailing-edge vortex and convect the wake.
+        let g_te = gam[n];
+        wake.push(
+            tex,
+            tez,
+            g_te,
+            growth_base * (inv_re + cfg.squire * g_te.abs()),
+        );
+        if cfg.wake_model == WakeModel::Free {
+            let x = wake.x.as_mut_slice();
+            let z = wake.z.as_mut_slice();
+            let ux = wake.ux.as_mut_slice();
+            let uz = wake.uz.as_mut_slice();
+            let gamma = wake.gamma.as_slice();
+            let core2 = wake.core2.as_slice();
+            self_induction_with(arch, x, z, gamma, core2, ux, uz);
+            for j in 0..n {
+                let (px, pz) = point(xi_b[j]);
+                on_wake_with(arch, px, pz, gam[j], x, z, core2, ux, uz);
+            }
+            for k in 0..x.len() {
+                x[k] += ux[k] * dt;
+                z[k] += uz[k] * dt;
+            }
+            if !(x.iter().chain(z.iter()).all(|v| v.is_finite())) {
+                return Err(UvlmError::Diverged { step, t });
+            }
+        }
+        for (c2, g) in wake
+            .core2
+            .as_mut_slice()
+            .iter_mut()
+            .zip(wake.growth.as_slice())
+        {
+            *c2 += g * dt;
+        }
+        if wake.len() > plan.wake_cap {
+            let excess = wake.len() - plan.wake_cap;
+            wake.merge_oldest(excess);
+        }
+        if let Some(every) = cfg.snapshot_every
+            && step % every == 0
+        {
+            snapshots.push(wake.snapshot(step, t));
+        }
+    }
+
+    let last_t = plan.steps as f64 * dt;
+    Ok(Solution {
+        config: cfg.clone(),
+        dt,
+        period: plan.period,
+        steps_per_cycle: plan.steps_per_cycle,
+        final_wake: wake.snapshot(plan.steps - 1, last_t),
+        history: hist,
+        snapshots,
+    })
+}
