@@ -193,9 +193,10 @@ fn doubling_m_keeps_the_branch_and_converges() {
 }
 
 #[test]
-fn random_watt_six_bars_match_loop_closure_when_ok() {
+fn random_watt_six_bars_match_loop_closure_and_reversal_count() {
     // Deterministic pseudo-random geometries; the oracle decides which ones
-    // assemble over the whole turn; every FEM `Ok` must match it.
+    // assemble over the whole turn and how often the output reverses; the FEM
+    // must agree on both.
     let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
     let mut rnd = move |lo: f64, hi: f64| {
         state = state
