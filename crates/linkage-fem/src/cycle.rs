@@ -97,13 +97,15 @@ pub struct Cycle {
     pub output_angle: Vec<f64>,
     /// Output angle at the actual crank angles, unwrapped (rad).
     pub output_angle_raw: Vec<f64>,
-    /// Signed mechanical advantage τ_out/τ_in = dθ/dφ per step.
+    /// Signed mechanical advantage τ_out/τ_in = dθ/dφ per step (at the actual
+    /// crank angle; ±∞ on a sample that falls exactly on a reversal).
     pub ma: Vec<f64>,
     /// Effective force ratio sin γ at the output per step.
     pub efr: Vec<f64>,
     /// Force transmissivity index |MA · EFR| per step.
     pub fti: Vec<f64>,
-    /// Node positions, step-major: `positions[k * n + i]` is node `node_ids[i]` at step k.
+    /// Node positions, step-major: `positions[k * n + i]` is node `node_ids[i]`
+    /// at step k (the converged configuration, i.e. at `crank_angle_actual[k]`).
     pub positions: Vec<[f64; 2]>,
     /// Output angle after the full turn (equals `output_angle_raw[0]` + 2π·winding).
     pub closure_output_angle: f64,

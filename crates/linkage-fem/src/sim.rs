@@ -153,7 +153,6 @@ impl Simulator {
                 break;
             }
             let diag = (0..n).fold(0.0f64, |m, i| m.max(self.k[i * n + i].abs()));
-            self.work[..n].copy_from_slice(&self.r[..n]);
             let tol = 1e-14 * diag;
             if lu_in_place(&mut self.k[..n * n], n, &mut self.perm[..n], tol).is_none() {
                 return Err(SingularReason::SingularTangent);

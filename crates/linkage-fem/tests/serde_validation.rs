@@ -216,21 +216,17 @@ fn every_validation_error_is_reachable_from_json() {
         ),
         (
             edit(|v| {
+                // Slider node coincides with the slot's pivot: no direction.
                 v["nodes"]
                     .as_array_mut()
                     .unwrap()
-                    .push(json!({"id":5,"x":1,"y":3}));
+                    .push(json!({"id":5,"x":3,"y":0}));
                 v["elements"]
                     .as_array_mut()
                     .unwrap()
                     .push(json!({"type":"slider_on_binary","pivot":4,"slider":5}));
-                v["elements"][4] = json!({"type":"binary","a":4,"b":5});
-                v["elements"]
-                    .as_array_mut()
-                    .unwrap()
-                    .push(json!({"type":"binary","a":5,"b":3}));
             }),
-            |e| matches!(e, ModelError::UndefinedGuide(5) | ModelError::BadLength(..)),
+            |e| *e == ModelError::UndefinedGuide(5),
         ),
         (
             edit(|v| {

@@ -143,3 +143,55 @@ fn defective_output_is_classified_with_the_oracle_reversal_count() {
     let s2 = (r[2].output_angle - r[1].output_angle).abs();
     assert_eq!(c.amplitude(), Some(s1.min(s2)));
 }
+
+/// The oscillating ternary link that carries the slider as the output: the
+/// output member is the sliding one (4-3), where the input-side force enters.
+#[test]
+fn ternary_link_carrying_a_slider_as_output() {
+    let t0: f64 = 0.3;
+    let l23 = 3.0;
+    let p4 = [1.2, 3.2];
+    let node3 = |q2: P| [0.0, q2[1] + (l23 * l23 - q2[0] * q2[0]).sqrt()];
+    let p2 = [t0.cos(), t0.sin()];
+    let p3 = node3(p2);
+    let p5 = rot(p4, [p4[0] + 2.0, p4[1]], ang(p4, p3) - 2.4);
+    let m = Mechanism::builder()
+        .node(1, 0.0, 0.0)
+        .node(2, p2[0], p2[1])
+        .node(3, p3[0], p3[1])
+        .node(4, p4[0], p4[1])
+        .node(5, p5[0], p5[1])
+        .ground(1)
+        .ground(4)
+        .ground_slider(3, Guide::Vertical)
+        .crank(1, 2)
+        .binary(2, 3)
+        .slider_on_ternary(4, 3, 5)
+        .output(4, 3)
+        .build()
+        .unwrap();
+    let c = simulate(&m, &SimOptions::default()).unwrap();
+    assert_eq!(c.outcome, Outcome::Ok);
+    let beta = ang(p4, p3) - ang(p4, p5);
+    let oracle = |th: f64| {
+        let q2 = [th.cos(), th.sin()];
+        let q3 = node3(q2);
+        let q5 = rot(p4, p5, ang(p4, q3) - ang(p4, p3));
+        Some((ang(p4, q3), vec![(3, q3), (5, q5)]))
+    };
+    let (e_phi, e_pos, e_ma) = compare(&c, oracle);
+    eprintln!("ternary output: phi {e_phi:e} pos {e_pos:e} 1/MA {e_ma:e}");
+    assert!(e_phi < 1e-9 && e_pos < 1e-9 && e_ma < 1e-6);
+    // The slider pushes normal to the slot, and the ternary angle holds.
+    for k in 0..c.len() {
+        assert!((c.efr[k].abs() - 1.0).abs() < 1e-12);
+        let (q3, q5) = (
+            c.node_position(3, k).unwrap(),
+            c.node_position(5, k).unwrap(),
+        );
+        assert!(wrap(ang(p4, q3) - ang(p4, q5) - beta).abs() < 1e-9);
+    }
+    // In-line vertical crank-slider (x3 = 0): no quick return.
+    let q = c.qrr().unwrap();
+    assert!((q - 1.0).abs() < 1e-5, "{q}");
+}

@@ -234,3 +234,20 @@ fn solution_round_trips_through_serde() {
     let (a, b) = (back.means(), sol.means());
     assert!((a.c_l - b.c_l).abs() < 1e-14 && (a.c_d - b.c_d).abs() < 1e-14);
 }
+
+#[test]
+fn frequency_enters_only_through_reynolds_and_barely_matters() {
+    // Paper Tab. S2: C̄_L changes < 1 % between 10 and 20 Hz. With the
+    // aerodynamics non-dimensional, f enters only through Re ∝ f
+    // (3.7e4 at 15 Hz for the standard wing).
+    let kin = standard();
+    let re15 = 3.7e4;
+    let lo = solve(&kin, &SolverConfig::default().with_reynolds(re15 * 10.0 / 15.0))
+        .unwrap()
+        .means();
+    let hi = solve(&kin, &SolverConfig::default().with_reynolds(re15 * 20.0 / 15.0))
+        .unwrap()
+        .means();
+    eprintln!("C_L 10 Hz {:.4}, 20 Hz {:.4}", lo.c_l, hi.c_l);
+    assert!((lo.c_l - hi.c_l).abs() < 0.01 * hi.c_l);
+}
