@@ -106,6 +106,11 @@ pub struct SolverConfig {
     pub snapshot_every: Option<usize>,
     /// Upper bound on the number of time steps, a guard against runaway inputs.
     pub max_steps: usize,
+    /// With the crate feature `rayon`: split the wake self-induction of this
+    /// solve over the current rayon pool once the wake holds at least this many
+    /// vortices. `None` (the default) never does; without the feature the field
+    /// is ignored. Results do not depend on the thread count.
+    pub parallel_min_wake: Option<usize>,
 }
 
 impl Default for SolverConfig {
@@ -126,6 +131,7 @@ impl Default for SolverConfig {
             les_critical_angle: 12f64.to_radians(),
             snapshot_every: None,
             max_steps: 2_000_000,
+            parallel_min_wake: None,
         }
     }
 }
@@ -220,6 +226,14 @@ impl SolverConfig {
     #[must_use]
     pub fn with_max_steps(mut self, max_steps: usize) -> Self {
         self.max_steps = max_steps;
+        self
+    }
+
+    /// Enables rayon inside the solve for wakes of at least `min_wake`
+    /// vortices (needs the crate feature `rayon`).
+    #[must_use]
+    pub fn with_parallel_min_wake(mut self, min_wake: usize) -> Self {
+        self.parallel_min_wake = Some(min_wake);
         self
     }
 

@@ -54,6 +54,7 @@ pub(crate) fn self_induction_with(
     dispatch(
         arch,
         SelfInduction {
+            rows: 0..n,
             x,
             z,
             gamma,
@@ -68,6 +69,100 @@ pub(crate) fn self_induction_with(
     }
 }
 
+/// Number of row blocks of the parallel pair loop. Fixed, so the summation
+/// order (and hence the result) does not depend on the number of threads.
+#[cfg(feature = "rayon")]
+const BLOCKS: usize = 8;
+
+/// Per-block velocity buffers of the parallel pair loop, allocated once per
+/// solve with the same 64-byte alignment phase as the wake arrays.
+#[cfg(feature = "rayon")]
+pub(crate) struct PairScratch {
+    bufs: Vec<(Vec<f64>, usize)>,
+}
+
+#[cfg(feature = "rayon")]
+impl PairScratch {
+    pub(crate) fn new(cap: usize) -> Self {
+        let bufs = (0..2 * BLOCKS)
+            .map(|_| {
+                let v = vec![0.0; cap + 8];
+                let off = v.as_ptr().align_offset(64).min(8);
+                (v, off)
+            })
+            .collect();
+        Self { bufs }
+    }
+}
+
+/// [`wake_self_induction`] split over rayon threads: the triangle of pairs is
+/// cut into [`BLOCKS`] row blocks of equal pair count, each accumulating into
+/// its own buffers, which are then summed in block order. Deterministic for
+/// any thread count (but not bit-identical to the serial kernel, whose
+/// summation order differs).
+#[cfg(feature = "rayon")]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn self_induction_parallel(
+    arch: Arch,
+    x: &[f64],
+    z: &[f64],
+    gamma: &[f64],
+    core2: &[f64],
+    ux: &mut [f64],
+    uz: &mut [f64],
+    scratch: &mut PairScratch,
+) {
+    use rayon::prelude::*;
+    let n = x.len();
+    let total = n * n.saturating_sub(1) / 2;
+    // Row boundaries with (about) equal numbers of pairs per block.
+    let mut bounds = [0usize; BLOCKS + 1];
+    let mut r = 0usize;
+    let mut done = 0usize;
+    for (b, bound) in bounds.iter_mut().enumerate().skip(1) {
+        let target = total * b / BLOCKS;
+        while r < n && done < target {
+            done += n - 1 - r;
+            r += 1;
+        }
+        *bound = if b == BLOCKS { n } else { r };
+    }
+    let (bx, bz) = scratch.bufs.split_at_mut(BLOCKS);
+    bx.par_iter_mut()
+        .zip(bz.par_iter_mut())
+        .enumerate()
+        .for_each(|(b, ((vx, ox), (vz, oz)))| {
+            let ux_b = &mut vx[*ox..*ox + n];
+            let uz_b = &mut vz[*oz..*oz + n];
+            ux_b.fill(0.0);
+            uz_b.fill(0.0);
+            dispatch(
+                arch,
+                SelfInduction {
+                    rows: bounds[b]..bounds[b + 1],
+                    x,
+                    z,
+                    gamma,
+                    core2,
+                    ux: ux_b,
+                    uz: uz_b,
+                },
+            );
+        });
+    let s = 1.0 / TAU;
+    for k in 0..n {
+        let (mut sx, mut sz) = (0.0, 0.0);
+        for b in 0..BLOCKS {
+            let (vx, ox) = &scratch.bufs[b];
+            let (vz, oz) = &scratch.bufs[BLOCKS + b];
+            sx += vx[ox + k];
+            sz += vz[oz + k];
+        }
+        ux[k] = sx * s;
+        uz[k] = sz * s;
+    }
+}
+
 /// A kernel written once for every instruction set; `rsqrt` computes 1/√q.
 trait Kernel {
     type Output;
@@ -75,8 +170,8 @@ trait Kernel {
 }
 
 /// Runs a kernel on the best instruction set of this CPU. On AVX-512 the
-/// reciprocal square root is the hardware 14-bit estimate refined by two
-/// Newton steps (relative error ~1e-16), which avoids the slow divider;
+/// reciprocal square root is the hardware 14-bit estimate refined by a
+/// fourth-order correction (about one ulp), which avoids the slow divider;
 /// elsewhere it is `1/sqrt(q)`.
 fn dispatch<K: Kernel>(arch: Arch, kernel: K) -> K::Output {
     #[cfg(target_arch = "x86_64")]
@@ -118,7 +213,9 @@ impl<K: Kernel> pulp::NullaryFnOnce for V4Call<K> {
         let c3 = v4.splat_f64s(0.3125);
         // y = y0 (1 − e)^{-1/2} with e = 1 − q y0², expanded to fourth order:
         // |e| ≤ 2⁻¹³ for the 14-bit estimate, so the remainder (35/128)e⁴ is
-        // below 1e-16 and the result is correctly rounded to ~1 ulp.
+        // below 1e-16 and the result is within about one ulp. (A third-order
+        // step saves one instruction but leaves errors up to 6e-13; measured
+        // gain ~2 %, not worth it.)
         let rsqrt = |q: pulp::f64x8| {
             let y0: pulp::f64x8 = cast(v4.avx512f._mm512_rsqrt14_pd(cast(q)));
             let e = v4.mul_add_e_f64s(v4.neg_f64s(q), v4.mul_f64s(y0, y0), one);
@@ -130,6 +227,7 @@ impl<K: Kernel> pulp::NullaryFnOnce for V4Call<K> {
 }
 
 struct SelfInduction<'a> {
+    rows: std::ops::Range<usize>,
     x: &'a [f64],
     z: &'a [f64],
     gamma: &'a [f64],
@@ -144,6 +242,7 @@ impl Kernel for SelfInduction<'_> {
     #[inline(always)]
     fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) {
         let Self {
+            rows,
             x,
             z,
             gamma,
@@ -168,7 +267,7 @@ impl Kernel for SelfInduction<'_> {
         .iter()
         .all(|&p| phase(p) == p0);
         let half = simd.splat_f64s(0.5);
-        for i in 0..n {
+        for i in rows {
             let (xi, zi, gi, ci) = (x[i], z[i], gamma[i], core2[i]);
             let start = i + 1;
             let head = if aligned {

@@ -31,6 +31,29 @@
 //! # Ok::<(), uvlm2d::UvlmError>(())
 //! ```
 //!
+//! Mechanism-generated sweeps arrive as M uniform samples of Ω̃ over one
+//! period; the stroke reversals are found from the samples and the fruit-fly
+//! flips are tied to them:
+//!
+//! ```
+//! use uvlm2d::{solve, Hover, PitchRotation, SolverConfig};
+//!
+//! let period = 11.22;
+//! let samples: Vec<f64> = (0..360)
+//!     .map(|i| std::f64::consts::FRAC_PI_2 * (std::f64::consts::TAU * i as f64 / 360.0).sin())
+//!     .collect();
+//! let kin = Hover::from_sweep_samples(period, &samples, PitchRotation::Symmetric)?;
+//! let cfg = SolverConfig::default().with_panels(8).with_cycles(1.0).with_reynolds(3.7e4);
+//! let sol = solve(&kin, &cfg)?;
+//! let c = sol.last_cycle(); // t̃, Ω̃, Ω̃', C_L, C_H at the same instants
+//! assert!(c.t.windows(2).all(|w| w[1] > w[0]));
+//! # Ok::<(), uvlm2d::UvlmError>(())
+//! ```
+//!
+//! Optional crate feature `rayon`: split the wake self-induction of one solve
+//! over threads for large wakes (`SolverConfig::parallel_min_wake`; off by
+//! default).
+//!
 //! Limits: the chord is rigid and flat, the flow 2D and inviscid apart from
 //! the core model; the LEV is modelled by suction analogy only (no leading-edge
 //! shedding); the force is evaluated at the step's instant with a backward

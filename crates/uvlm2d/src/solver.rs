@@ -251,6 +251,10 @@ pub fn solve<K: Kinematics + ?Sized>(kin: &K, cfg: &SolverConfig) -> Result<Solu
     let inv_re = 1.0 / cfg.reynolds;
 
     let mut wake = Wake::with_capacity(plan.wake_cap + 1);
+    #[cfg(feature = "rayon")]
+    let mut scratch = cfg
+        .parallel_min_wake
+        .map(|_| crate::kernel::PairScratch::new(plan.wake_cap + 1));
     let mut hist = History::with_capacity(plan.steps);
     let mut snapshots = Vec::new();
     let mut rhs = vec![0.0; n + 1];
@@ -407,7 +411,19 @@ pub fn solve<K: Kinematics + ?Sized>(kin: &K, cfg: &SolverConfig) -> Result<Solu
             let uz = wake.uz.as_mut_slice();
             let gamma = wake.gamma.as_slice();
             let core2 = wake.core2.as_slice();
-            self_induction_with(arch, x, z, gamma, core2, ux, uz);
+            #[cfg(feature = "rayon")]
+            let serial = match (&mut scratch, cfg.parallel_min_wake) {
+                (Some(buf), Some(min)) if x.len() >= min => {
+                    crate::kernel::self_induction_parallel(arch, x, z, gamma, core2, ux, uz, buf);
+                    false
+                }
+                _ => true,
+            };
+            #[cfg(not(feature = "rayon"))]
+            let serial = true;
+            if serial {
+                self_induction_with(arch, x, z, gamma, core2, ux, uz);
+            }
             for j in 0..n {
                 let (px, pz) = point(xi_b[j]);
                 on_wake_with(arch, px, pz, gam[j], x, z, core2, ux, uz);

@@ -113,6 +113,9 @@ fn pitch_flips_follow_the_reversals_of_an_asymmetric_sweep() {
     assert!((down - frac).abs() < 1e-3, "{down}");
     let pitch = FruitFlyPitch::with_reversals(PitchRotation::Symmetric, up, down).unwrap();
     let kin = Hover::new(sweep, pitch);
+    // The one-call mechanism constructor builds the same kinematics.
+    let same = Hover::from_sweep_samples(8.0, &samples, PitchRotation::Symmetric).unwrap();
+    assert_eq!(same, kin);
     // α = 90° exactly at both reversals; wing leads with its LE in each half.
     for (t, sign) in [(0.2 * 8.0, 1.0), (0.7 * 8.0, -1.0)] {
         let s = kin.state(t);
@@ -242,12 +245,18 @@ fn frequency_enters_only_through_reynolds_and_barely_matters() {
     // (3.7e4 at 15 Hz for the standard wing).
     let kin = standard();
     let re15 = 3.7e4;
-    let lo = solve(&kin, &SolverConfig::default().with_reynolds(re15 * 10.0 / 15.0))
-        .unwrap()
-        .means();
-    let hi = solve(&kin, &SolverConfig::default().with_reynolds(re15 * 20.0 / 15.0))
-        .unwrap()
-        .means();
+    let lo = solve(
+        &kin,
+        &SolverConfig::default().with_reynolds(re15 * 10.0 / 15.0),
+    )
+    .unwrap()
+    .means();
+    let hi = solve(
+        &kin,
+        &SolverConfig::default().with_reynolds(re15 * 20.0 / 15.0),
+    )
+    .unwrap()
+    .means();
     eprintln!("C_L 10 Hz {:.4}, 20 Hz {:.4}", lo.c_l, hi.c_l);
     assert!((lo.c_l - hi.c_l).abs() < 0.01 * hi.c_l);
 }

@@ -91,3 +91,33 @@ fn solves_are_deterministic_across_threads() {
         assert_eq!(r.history, reference.history);
     }
 }
+
+#[cfg(feature = "rayon")]
+#[test]
+fn in_solve_parallelism_is_deterministic_and_matches_serial() {
+    let kin = Hover::new(
+        SinusoidalSweep::new(5.0),
+        FruitFlyPitch::new(PitchRotation::Symmetric),
+    );
+    let serial_cfg = SolverConfig::default().with_panels(10).with_cycles(1.0);
+    let par_cfg = serial_cfg.clone().with_parallel_min_wake(16);
+    let serial = solve(&kin, &serial_cfg).unwrap();
+    let run = |threads| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| solve(&kin, &par_cfg).unwrap())
+    };
+    let one = run(1);
+    let two = run(2);
+    assert_eq!(one.history, two.history, "thread count changed the result");
+    // Only the summation order differs from the serial kernel.
+    let (a, b) = (serial.means(), one.means());
+    assert!(
+        (a.c_l - b.c_l).abs() < 1e-6 * a.c_l.abs(),
+        "{} vs {}",
+        a.c_l,
+        b.c_l
+    );
+}

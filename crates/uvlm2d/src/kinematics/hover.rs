@@ -171,6 +171,26 @@ impl<S: SweepProfile, P: PitchProfile> Hover<S, P> {
     }
 }
 
+impl Hover<SampledSweep, super::FruitFlyPitch> {
+    /// The mechanism path in one call: a sampled sweep (`samples[i] =
+    /// Ω̃(i T̃/M)`), its stroke reversals found from the samples, and the
+    /// fruit-fly pitch profile with its flips tied to them.
+    ///
+    /// # Errors
+    /// Bad samples, a sweep that does not reverse exactly twice, or
+    /// half-strokes too unequal for the pitch phase map.
+    pub fn from_sweep_samples(
+        period: f64,
+        samples: &[f64],
+        rotation: super::PitchRotation,
+    ) -> Result<Self, UvlmError> {
+        let sweep = SampledSweep::new(period, samples)?;
+        let (up, down) = sweep.reversals()?;
+        let pitch = super::FruitFlyPitch::with_reversals(rotation, up, down)?;
+        Ok(Self { sweep, pitch })
+    }
+}
+
 impl<S: SweepProfile, P: PitchProfile> Kinematics for Hover<S, P> {
     fn state(&self, t: f64) -> KinematicState {
         let period = self.sweep.period();
