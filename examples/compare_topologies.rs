@@ -32,7 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         match sel {
             Some(x) => {
                 let f = |m: Option<f64>, s: Option<f64>| match (m, s) {
-                    (Some(m), Some(s)) => format!("{m:.0} ± {s:.0}"),
+                    (Some(m), Some(s)) => format!("{m:.1} ± {s:.1}"),
                     _ => "—".into(),
                 };
                 table.push_str(&format!(

@@ -305,7 +305,7 @@ impl Evaluator {
                 SweepHistory {
                     t: v.t.to_vec(),
                     sweep: v.sweep.to_vec(),
-                    sweep_accel: v.sweep_rate.to_vec(),
+                    sweep_accel: v.sweep_accel.to_vec(),
                     alpha: v.alpha.to_vec(),
                     c_l: v.c_l.to_vec(),
                     c_h: v.c_h.to_vec(),

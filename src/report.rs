@@ -208,7 +208,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
 
 fn pm(m: Option<f64>, s: Option<f64>) -> String {
     match (m, s) {
-        (Some(m), Some(s)) => format!("{m:.0} ± {s:.0}"),
+        (Some(m), Some(s)) => format!("{m:.1} ± {s:.1}"),
         _ => "—".into(),
     }
 }

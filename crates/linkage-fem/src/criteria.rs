@@ -12,7 +12,7 @@ use crate::model::{Mechanism, NodeId};
 /// Non-negative means a crank-rocker that satisfies Grashof with the margin.
 /// The paper prints the offset on the right-hand side with a plus sign but
 /// says it enforces the criterion *strictly*; only subtracting it does that,
-/// so this crate subtracts it (see docs/parts/linkage-fem-conventions.md).
+/// so this crate subtracts it (see docs/conventions.md).
 #[must_use]
 pub fn grashof_margin(l12: f64, l23: f64, l34: f64, l41: f64, offset: f64) -> f64 {
     let lmax = l23.max(l34).max(l41);

@@ -1,5 +1,5 @@
 //! Validation and convergence study of uvlm2d; prints the markdown tables
-//! recorded in `docs/parts/uvlm2d-validation.md` and writes the hover plot.
+//! recorded in `docs/validation.md` and writes the hover plot.
 //!
 //! ```text
 //! cargo run --release -p uvlm2d --example validation            # tables, plot

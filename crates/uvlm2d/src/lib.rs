@@ -27,7 +27,7 @@
 //! // The last cycle at common instants, ready for the power model.
 //! let cycle = sol.last_cycle();
 //! assert_eq!(cycle.t.len(), cycle.c_h.len());
-//! assert_eq!(cycle.sweep_rate.len(), cycle.c_l.len());
+//! assert_eq!(cycle.sweep_accel.len(), cycle.c_l.len());
 //! # Ok::<(), uvlm2d::UvlmError>(())
 //! ```
 //!
@@ -58,7 +58,7 @@
 //! the core model; the LEV is modelled by suction analogy only (no leading-edge
 //! shedding); the force is evaluated at the step's instant with a backward
 //! difference for dΓ/dt, so the first step of an impulsive start carries the
-//! added-mass impulse. See `docs/parts/uvlm2d-conventions.md` for every sign
+//! added-mass impulse. See `docs/conventions.md` for every sign
 //! convention.
 
 pub mod config;

@@ -15,7 +15,7 @@ pub struct History {
     /// Sweep velocity Ω̃ (horizontal velocity of the pitch axis).
     pub sweep: Vec<f64>,
     /// Sweep acceleration Ω̃'.
-    pub sweep_rate: Vec<f64>,
+    pub sweep_accel: Vec<f64>,
     /// Chord angle α (radians).
     pub alpha: Vec<f64>,
     /// Lift coefficient C_L (vertical, +Z).
@@ -53,7 +53,7 @@ impl History {
         Self {
             t: v(),
             sweep: v(),
-            sweep_rate: v(),
+            sweep_accel: v(),
             alpha: v(),
             c_l: v(),
             c_d: v(),
@@ -124,7 +124,7 @@ pub struct CycleView<'a> {
     /// Sweep velocity Ω̃.
     pub sweep: &'a [f64],
     /// Sweep acceleration Ω̃'.
-    pub sweep_rate: &'a [f64],
+    pub sweep_accel: &'a [f64],
     /// Chord angle α.
     pub alpha: &'a [f64],
     /// Lift coefficient.
@@ -212,7 +212,7 @@ impl Solution {
         CycleView {
             t: &h.t[r.clone()],
             sweep: &h.sweep[r.clone()],
-            sweep_rate: &h.sweep_rate[r.clone()],
+            sweep_accel: &h.sweep_accel[r.clone()],
             alpha: &h.alpha[r.clone()],
             c_l: &h.c_l[r.clone()],
             c_h: &h.c_h[r.clone()],

@@ -380,7 +380,7 @@ pub fn solve<K: Kinematics + ?Sized>(kin: &K, cfg: &SolverConfig) -> Result<Solu
         }
         hist.t.push(t);
         hist.sweep.push(s.u);
-        hist.sweep_rate.push(s.du);
+        hist.sweep_accel.push(s.du);
         hist.alpha.push(s.alpha);
         hist.c_l.push(cz);
         hist.c_d.push(c_d);

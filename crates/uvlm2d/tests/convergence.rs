@@ -1,6 +1,6 @@
 //! Resolution convergence (paper S1) on the standard hover case. The full
 //! N × N_t grid is too slow for CI; it is in the `validation` example and
-//! docs/parts/uvlm2d-validation.md. Here the paper's chosen resolution
+//! docs/validation.md. Here the paper's chosen resolution
 //! (N = 20, N_t = 2) is checked against twice the panels.
 
 use uvlm2d::{FruitFlyPitch, Hover, PitchRotation, SinusoidalSweep, SolverConfig, solve};

@@ -48,7 +48,7 @@ fn standard_case_means_and_periodicity() {
     for (k, &t) in last.t.iter().enumerate() {
         let s = standard().state(t);
         assert_eq!(last.sweep[k], s.u);
-        assert_eq!(last.sweep_rate[k], s.du);
+        assert_eq!(last.sweep_accel[k], s.du);
     }
 }
 

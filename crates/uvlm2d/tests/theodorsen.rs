@@ -87,7 +87,7 @@ fn plunge_low_k_frozen_wake() {
 fn plunge_high_k_free_wake() {
     // From k ≈ 0.5 the added-mass part is large and the lumped-vortex
     // discretization of it converges as O(1/N) (N = 20: +3.0 % at k = 0.5,
-    // +5.5 % at k = 1; see docs/parts/uvlm2d-validation.md), so these
+    // +5.5 % at k = 1; see docs/validation.md), so these
     // points use N = 40.
     check(
         "plunge k=0.5 (N=40)",
