@@ -15,7 +15,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::kinematics::{self, DyadCycle};
 use crate::topology::Topology;
-use crate::topology::geometry::{P2, add, dist, rotate, scale, sub};
+use crate::topology::geometry::{P2, add, bounding_rectangle, dist, rotate, scale, sub};
 
 /// Initial crank angle used for every topology (radians from +x).
 pub const CRANK_ANGLE: f64 = 0.0;
@@ -416,26 +416,8 @@ impl Baseline {
     /// mechanism with the existing dimensions").
     pub fn region(&self) -> Vec<P2> {
         let cyc = kinematics::solve(self.topology, &self.layout, 360);
-        let mut pts: Vec<P2> = self.layout.clone();
-        if let Some(c) = cyc {
-            for p in c.nodes {
-                pts.extend(p);
-            }
-        }
-        let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
-        for p in pts {
-            x0 = x0.min(p[0]);
-            y0 = y0.min(p[1]);
-            x1 = x1.max(p[0]);
-            y1 = y1.max(p[1]);
-        }
-        let m = BOX_MARGIN;
-        vec![
-            [x0 - m, y0 - m],
-            [x1 + m, y0 - m],
-            [x1 + m, y1 + m],
-            [x0 - m, y1 + m],
-        ]
+        let swept = cyc.into_iter().flat_map(|c| c.nodes).flatten();
+        bounding_rectangle(self.layout.iter().copied().chain(swept), BOX_MARGIN)
     }
 
     /// Loads the shipped baseline of a topology (`data/baselines/<T>.json`,

@@ -27,6 +27,7 @@ use serde::{Deserialize, Serialize};
 use crate::baseline::{BOX_MARGIN, GRASHOF_OFFSET};
 use crate::error::FlapError;
 use crate::space::{DesignSpace, Perturbed};
+use crate::topology::geometry::bounding_rectangle;
 use crate::topology::{AssemblyFailure, P2};
 
 /// The file format.
@@ -223,24 +224,10 @@ impl CustomTopology {
         if let Some(r) = &self.file.region {
             return r.clone();
         }
-        let mut pts = self.nominal.clone();
-        if let Ok(c) = simulate(&self.file.mechanism, &SimOptions::default()) {
-            pts.extend(c.positions.iter().copied());
-        }
-        let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
-        for p in pts {
-            x0 = x0.min(p[0]);
-            y0 = y0.min(p[1]);
-            x1 = x1.max(p[0]);
-            y1 = y1.max(p[1]);
-        }
-        let m = BOX_MARGIN;
-        vec![
-            [x0 - m, y0 - m],
-            [x1 + m, y0 - m],
-            [x1 + m, y1 + m],
-            [x0 - m, y1 + m],
-        ]
+        let swept = simulate(&self.file.mechanism, &SimOptions::default())
+            .map(|c| c.positions)
+            .unwrap_or_default();
+        bounding_rectangle(self.nominal.iter().copied().chain(swept), BOX_MARGIN)
     }
 
     fn dist(p: &[P2], i: usize, j: usize) -> f64 {

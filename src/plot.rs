@@ -132,11 +132,9 @@ pub fn xy_plot(
                 .draw_series(pts.into_iter().map(|p| Circle::new(p, 3, c.filled())))
                 .map_err(plot_err)?,
             Mark::Squares => chart
-                .draw_series(
-                    pts.into_iter()
-                        .map(|p| Rectangle::new([(p.0, p.1), (p.0, p.1)], c.stroke_width(1)))
-                        .collect::<Vec<_>>(),
-                )
+                .draw_series(pts.into_iter().map(|p| {
+                    EmptyElement::at(p) + Rectangle::new([(-5, -5), (5, 5)], c.stroke_width(2))
+                }))
                 .map_err(plot_err)?,
         };
         if !s.label.is_empty() {
@@ -145,24 +143,6 @@ pub fn xy_plot(
                 PathElement::new(vec![(x, y), (x + 16, y)], c.stroke_width(3))
             });
         }
-    }
-    // Squares are drawn as zero-size rectangles above; overlay visible markers.
-    for s in series.iter().filter(|s| s.mark == Mark::Squares) {
-        let c = color(s.color);
-        chart
-            .draw_series(
-                s.points
-                    .iter()
-                    .filter(|p| p.0.is_finite() && p.1.is_finite())
-                    .map(|&p| {
-                        EmptyElement::at(p)
-                            + plotters::element::Rectangle::new(
-                                [(-5, -5), (5, 5)],
-                                c.stroke_width(2),
-                            )
-                    }),
-            )
-            .map_err(plot_err)?;
     }
     if any_label {
         chart

@@ -80,6 +80,25 @@ pub(crate) fn circle_vertical(c: P2, r: f64, x0: f64, s: f64) -> Option<P2> {
     Some([x0, c[1] + s * h2.sqrt()])
 }
 
+/// The axis-aligned rectangle around `points`, grown by `margin` on each
+/// side, counter-clockwise from the lower-left corner.
+pub fn bounding_rectangle(points: impl IntoIterator<Item = P2>, margin: f64) -> Vec<P2> {
+    let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+    for p in points {
+        x0 = x0.min(p[0]);
+        y0 = y0.min(p[1]);
+        x1 = x1.max(p[0]);
+        y1 = y1.max(p[1]);
+    }
+    let m = margin;
+    vec![
+        [x0 - m, y0 - m],
+        [x1 + m, y0 - m],
+        [x1 + m, y1 + m],
+        [x0 - m, y1 + m],
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -27,7 +27,10 @@ use crate::dominance::{constrained_dominates, crowding_distance};
 use crate::error::MooError;
 use crate::indicators::{hypervolume, spread};
 use crate::nsga2::Outcome;
-use crate::problem::{Point, Problem, check_bounds, check_point, clamp_to_bounds, evaluate_batch};
+use crate::problem::{
+    Point, Problem, check_bounds, check_dimensions, check_point, clamp_to_bounds, evaluate_batch,
+    remaining_budget,
+};
 use crate::progress::{Control, Progress, StopReason};
 use crate::variation::random_point;
 
@@ -446,21 +449,16 @@ impl ParetoSearch {
     }
 
     fn check_problem<P: Problem + ?Sized>(&self, problem: &P) -> Result<(), MooError> {
-        if problem.bounds().len() != self.n_variables {
-            return Err(MooError::CheckpointMismatch("number of variables"));
-        }
-        if problem.n_objectives() != self.n_objectives {
-            return Err(MooError::CheckpointMismatch("number of objectives"));
-        }
-        if problem.n_constraints() != self.n_constraints {
-            return Err(MooError::CheckpointMismatch("number of constraints"));
-        }
-        Ok(())
+        check_dimensions(
+            problem,
+            self.n_variables,
+            self.n_objectives,
+            self.n_constraints,
+        )
     }
 
     fn remaining(&self) -> usize {
-        usize::try_from(self.config.max_evaluations.saturating_sub(self.evaluations))
-            .unwrap_or(usize::MAX)
+        remaining_budget(self.config.max_evaluations, self.evaluations)
     }
 
     /// Evaluates a batch and records it as seen.

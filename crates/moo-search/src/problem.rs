@@ -273,3 +273,27 @@ mod inf_as_null {
         Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::INFINITY))
     }
 }
+
+/// Checks that a (possibly resumed) solver state fits `problem`.
+pub(crate) fn check_dimensions<P: Problem + ?Sized>(
+    problem: &P,
+    n_variables: usize,
+    n_objectives: usize,
+    n_constraints: usize,
+) -> Result<(), MooError> {
+    if problem.bounds().len() != n_variables {
+        return Err(MooError::CheckpointMismatch("number of variables"));
+    }
+    if problem.n_objectives() != n_objectives {
+        return Err(MooError::CheckpointMismatch("number of objectives"));
+    }
+    if problem.n_constraints() != n_constraints {
+        return Err(MooError::CheckpointMismatch("number of constraints"));
+    }
+    Ok(())
+}
+
+/// Evaluations left of a budget, as a batch size.
+pub(crate) fn remaining_budget(max_evaluations: u64, spent: u64) -> usize {
+    usize::try_from(max_evaluations.saturating_sub(spent)).unwrap_or(usize::MAX)
+}
