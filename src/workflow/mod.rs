@@ -290,6 +290,7 @@ pub fn run_space(
             let x = space.design_from_layout(baseline_layout);
             let r = record(None, x, &d, target_lift, None)?;
             dir.write_json("baseline.json", &r)?;
+            dir.write_csv("baseline.csv", &[ParetoRow::from(&r)])?;
             r
         }
     };
@@ -338,6 +339,18 @@ pub fn run_space(
             }
             pb.finish_and_clear();
             dir.write_json("seeds.json", &out)?;
+            let rows: Vec<SeedRow> = out
+                .iter()
+                .map(|(x, fti)| SeedRow {
+                    fti_cr: *fti,
+                    design: x
+                        .iter()
+                        .map(|v| format!("{v:.9}"))
+                        .collect::<Vec<_>>()
+                        .join(" "),
+                })
+                .collect();
+            dir.write_csv("seeds.csv", &rows)?;
             out
         }
     };
@@ -433,6 +446,10 @@ pub fn run_space(
     }
     pb.finish_and_clear();
     let tolerance = journal.records().to_vec();
+    dir.write_csv(
+        "tolerance.csv",
+        &tolerance.iter().map(ToleranceRow::from).collect::<Vec<_>>(),
+    )?;
     lap("tolerance", &mut timings);
 
     // 6. Robust selection.
@@ -459,6 +476,10 @@ pub fn run_space(
     }
     pb.finish_and_clear();
     let shortlist = sj.records().to_vec();
+    dir.write_csv(
+        "shortlist.csv",
+        &shortlist.iter().map(ToleranceRow::from).collect::<Vec<_>>(),
+    )?;
     let selected = shortlist
         .iter()
         .max_by(|a, b| {
@@ -481,6 +502,7 @@ pub fn run_space(
                 let r =
                     tolerance_study(&evaluator, i, &pareto[i].layout, settings, Some(reference))?;
                 dir.write_json("recheck.json", &r)?;
+                dir.write_csv("recheck.csv", &[ToleranceRow::from(&r)])?;
                 Some(r)
             }
         },
@@ -549,6 +571,78 @@ impl From<&DesignRecord> for ParetoRow {
             target_torque_kg_cm: d.target_torque_kg_cm,
             power_saving_pct: d.power_saving_pct,
             torque_change_pct: d.torque_change_pct,
+        }
+    }
+}
+
+/// One CSV row of the seeding stage.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct SeedRow {
+    /// FTI_cr reached.
+    pub fti_cr: f64,
+    /// The design vector, space-separated.
+    pub design: String,
+}
+
+/// One CSV row of a tolerance study.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct ToleranceRow {
+    /// Pareto index of the design.
+    pub design: usize,
+    /// ± tolerance, mm.
+    pub tolerance_mm: f64,
+    /// Samples.
+    pub samples: usize,
+    /// Singular share, %.
+    pub singular_pct: f64,
+    /// Defective share, %.
+    pub defective_pct: f64,
+    /// Amplitude violations among non-singular samples, %.
+    pub amplitude_violation_pct: f64,
+    /// FTI violations among non-singular samples, %.
+    pub fti_violation_pct: f64,
+    /// QRR-band violations, %.
+    pub qrr_violation_pct: f64,
+    /// Grashof violations, %.
+    pub grashof_violation_pct: f64,
+    /// Mean FTI_cr.
+    pub fti_mean: f64,
+    /// Sd of FTI_cr.
+    pub fti_sd: f64,
+    /// Mean φ0, degrees.
+    pub phi0_mean_deg: f64,
+    /// Sd of φ0, degrees.
+    pub phi0_sd_deg: f64,
+    /// Mean power saving, % (empty without aerodynamics).
+    pub saving_mean_pct: Option<f64>,
+    /// Sd of the power saving, %.
+    pub saving_sd_pct: Option<f64>,
+    /// Mean torque change, %.
+    pub torque_change_mean_pct: Option<f64>,
+    /// Sd of the torque change, %.
+    pub torque_change_sd_pct: Option<f64>,
+}
+
+impl From<&ToleranceRecord> for ToleranceRow {
+    fn from(r: &ToleranceRecord) -> Self {
+        Self {
+            design: r.design,
+            tolerance_mm: r.tolerance_mm,
+            samples: r.samples,
+            singular_pct: r.singular_pct,
+            defective_pct: r.defective_pct,
+            amplitude_violation_pct: r.amplitude_violation_pct,
+            fti_violation_pct: r.fti_violation_pct,
+            qrr_violation_pct: r.qrr_violation_pct,
+            grashof_violation_pct: r.grashof_violation_pct,
+            fti_mean: r.fti_mean,
+            fti_sd: r.fti_sd,
+            phi0_mean_deg: r.phi0_mean_deg,
+            phi0_sd_deg: r.phi0_sd_deg,
+            saving_mean_pct: r.saving_mean_pct,
+            saving_sd_pct: r.saving_sd_pct,
+            torque_change_mean_pct: r.torque_change_mean_pct,
+            torque_change_sd_pct: r.torque_change_sd_pct,
         }
     }
 }

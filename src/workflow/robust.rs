@@ -61,6 +61,10 @@ pub struct ToleranceRecord {
     pub clouds: Vec<(f64, f64)>,
     /// Per-sample (FTI_cr, φ0 deg) of the non-singular samples.
     pub kinematic_cloud: Vec<(f64, f64)>,
+    /// Per-sample (mean power W, mean lift N) at the design frequency of the
+    /// samples that ran the aerodynamics (the paper's grey dots).
+    #[serde(default)]
+    pub lift_power_cloud: Vec<(f64, f64)>,
 }
 
 /// Settings of a tolerance study.
@@ -135,10 +139,13 @@ pub fn tolerance_study(
                 let torque = 100.0 * (op.peak_input_torque / r.peak_torque - 1.0);
                 // The report rejects non-finite metrics; such a sample has no
                 // aerodynamic result worth averaging.
-                if saving.is_finite() && torque.is_finite() {
+                let (p15, l15) = (a.summary.design_power(), a.summary.mean_lift);
+                if saving.is_finite() && torque.is_finite() && p15.is_finite() && l15.is_finite() {
                     out = out
                         .metric("power_saving_pct", saving)
-                        .metric("torque_change_pct", torque);
+                        .metric("torque_change_pct", torque)
+                        .metric("power_w", p15)
+                        .metric("lift_n", l15);
                 }
             }
             out
@@ -153,7 +160,11 @@ pub fn tolerance_study(
     let outcomes = &run.outcomes;
     let mut clouds = Vec::new();
     let mut kinematic_cloud = Vec::new();
+    let mut lift_power_cloud = Vec::new();
     for o in outcomes {
+        if let (Some(p), Some(l)) = (o.metric_value("power_w"), o.metric_value("lift_n")) {
+            lift_power_cloud.push((p, l));
+        }
         if let (Some(f), Some(p)) = (o.metric_value("fti_cr"), o.metric_value("phi0_deg")) {
             kinematic_cloud.push((f, p));
         }
@@ -188,6 +199,7 @@ pub fn tolerance_study(
         torque_change_sd_pct: m("torque_change_pct").map(|s| s.std_dev),
         clouds,
         kinematic_cloud,
+        lift_power_cloud,
     })
 }
 
@@ -319,6 +331,7 @@ mod tests {
             torque_change_sd_pct: None,
             clouds: vec![],
             kinematic_cloud: vec![],
+            lift_power_cloud: vec![],
         }
     }
 
