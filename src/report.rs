@@ -45,6 +45,21 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
             2,
         ));
     }
+    // The paper's grey dots: the tolerance samples of the shortlisted designs,
+    // drawn first so that the front stays visible on top of them.
+    for tr in &r.shortlist {
+        if !tr.lift_power_cloud.is_empty() {
+            let label = if Some(tr.design) == r.selected {
+                format!("±{} mm samples (shortlist)", tr.tolerance_mm)
+            } else {
+                String::new()
+            };
+            series.insert(
+                0,
+                Series::new(label, tr.lift_power_cloud.clone(), Mark::Dots, 4),
+            );
+        }
+    }
     if !r.pareto.is_empty() || r.baseline.power_w.is_finite() {
         xy_plot(
             &dir.file("pareto_front.svg"),
@@ -52,6 +67,26 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
             "mean power P (W)",
             "mean lift L (N)",
             &series,
+        )?;
+    }
+    // The selected design's tolerance cloud at its own scale.
+    if let (Some(s), Some(tr)) = (
+        sel,
+        r.shortlist.iter().find(|x| Some(x.design) == r.selected),
+    ) && !tr.lift_power_cloud.is_empty()
+    {
+        xy_plot(
+            &dir.file("tolerance_cloud.svg"),
+            &format!(
+                "{}: selected design, ±{} mm samples at 15 Hz",
+                r.label, tr.tolerance_mm
+            ),
+            "mean power P (W)",
+            "mean lift L (N)",
+            &[
+                Series::new("samples", tr.lift_power_cloud.clone(), Mark::Dots, 4),
+                Series::new("selected", vec![(s.power_w, s.lift_n)], Mark::Squares, 2),
+            ],
         )?;
     }
     // Power saving and torque change at equal lift across the set, with the
@@ -321,7 +356,7 @@ pub fn markdown(r: &WorkflowResult) -> String {
     }
     let _ = writeln!(
         s,
-        "\nFigures: pareto_front.svg, saving_vs_torque.svg, singularity.svg, sweep_profiles.svg, lift_coefficient.svg, mechanisms.svg, tolerance_fti.svg, tolerance_phi0.svg."
+        "\nFigures: pareto_front.svg, tolerance_cloud.svg, saving_vs_torque.svg, singularity.svg, sweep_profiles.svg, lift_coefficient.svg, mechanisms.svg, tolerance_fti.svg, tolerance_phi0.svg."
     );
     s
 }
