@@ -52,3 +52,33 @@ fn baselines_meet_their_targets_in_the_fem() {
         assert!((qrr - 1.0).abs() < 0.01, "{t}: QRR {qrr}");
     }
 }
+
+/// Design vector → layout → mechanism → JSON → mechanism keeps every node
+/// where the design vector put it, and the cycle is unchanged.
+#[test]
+fn design_vector_mechanism_round_trip() {
+    for t in Topology::ALL {
+        let b = baseline(t);
+        let x = t.design_from_layout(&b.layout);
+        assert_eq!(x.len(), t.design_len());
+        let layout = t.layout_from_design(&x, b.crank_angle);
+        let m = t.mechanism(&layout).unwrap();
+        for (i, p) in layout.iter().enumerate() {
+            let q = m.node_position(i as u32 + 1).unwrap();
+            assert_eq!(*p, q, "{t}: node {}", i + 1);
+        }
+        let back = linkage_fem::Mechanism::from_json(&m.to_json().unwrap()).unwrap();
+        assert_eq!(back, m);
+        let x2 = t.design_from_layout(
+            &(1..=t.node_count() as u32)
+                .map(|id| back.node_position(id).unwrap())
+                .collect::<Vec<_>>(),
+        );
+        assert_eq!(x2, x);
+        let opts = SimOptions::default();
+        assert_eq!(
+            simulate(&back, &opts).unwrap().output_angle,
+            simulate(&m, &opts).unwrap().output_angle
+        );
+    }
+}
