@@ -28,7 +28,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         write_report(&dir, &r)?;
         let sel = r
             .selected
-            .and_then(|i| r.shortlist.iter().find(|x| x.design == i));
+            .and_then(|i| r.shortlist.iter().find(|x| x.stats.design == i));
         match sel {
             Some(x) => {
                 let f = |m: Option<f64>, s: Option<f64>| match (m, s) {
@@ -38,15 +38,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 table.push_str(&format!(
                     "| {} | {} | {} | {:.0} | {:.0} |\n",
                     t.title(),
-                    f(x.saving_mean_pct, x.saving_sd_pct),
-                    f(x.torque_change_mean_pct, x.torque_change_sd_pct),
-                    x.singular_pct,
-                    x.amplitude_violation_pct
+                    f(x.stats.saving_mean_pct, x.stats.saving_sd_pct),
+                    f(x.stats.torque_change_mean_pct, x.stats.torque_change_sd_pct),
+                    x.stats.singular_pct,
+                    x.stats.amplitude_violation_pct
                 ));
                 ranking.push((
                     t,
-                    x.singular_pct,
-                    x.torque_change_mean_pct.unwrap_or(f64::NAN),
+                    x.stats.singular_pct,
+                    x.stats.torque_change_mean_pct.unwrap_or(f64::NAN),
                 ));
             }
             None => table.push_str(&format!(

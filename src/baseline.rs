@@ -15,7 +15,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::kinematics::{self, DyadCycle};
 use crate::topology::Topology;
-use crate::topology::geometry::{P2, add, bounding_rectangle, dist, rotate, scale, sub};
+use crate::topology::geometry::{
+    P2, add, bounding_rectangle, circle_circle_both, dist, rotate, scale, sub,
+};
 
 /// Initial crank angle used for every topology (radians from +x).
 pub const CRANK_ANGLE: f64 = 0.0;
@@ -263,11 +265,6 @@ fn random_layout(t: Topology, rng: &mut ChaCha8Rng) -> Option<Vec<P2>> {
         [a.cos(), a.sin()]
     };
     let pick = |c: [P2; 2], rng: &mut ChaCha8Rng| if rng.random_bool(0.5) { c[0] } else { c[1] };
-    let both = |c1: P2, r1: f64, c2: P2, r2: f64| {
-        let s1 = crate::topology::geometry::circle_circle(c1, r1, c2, r2, 1.0)?;
-        let s2 = crate::topology::geometry::circle_circle(c1, r1, c2, r2, -1.0)?;
-        Some([s1, s2])
-    };
     let ternary = |p4: P2, p3: P2, rng: &mut ChaCha8Rng| {
         let ang: f64 = rng.random_range(0.3..2.8) * if rng.random_bool(0.5) { 1.0 } else { -1.0 };
         let l45: f64 = rng.random_range(1.0..r);
@@ -284,14 +281,14 @@ fn random_layout(t: Topology, rng: &mut ChaCha8Rng) -> Option<Vec<P2>> {
                 return None;
             }
             let p4 = scale(dir(rng), d);
-            let p3 = pick(both(p2, b2.sqrt(), p4, c)?, rng);
+            let p3 = pick(circle_circle_both(p2, b2.sqrt(), p4, c)?, rng);
             let p5 = ternary(p4, p3, rng);
             out.extend_from_slice(&[p1, p2, p3, p4, p5]);
             if t == Topology::D {
                 let p7 = add(p5, scale(dir(rng), rng.random_range(1.0..r)));
                 let l56: f64 = rng.random_range(1.0..r);
                 let l67: f64 = rng.random_range(1.0..r);
-                let p6 = pick(both(p5, l56, p7, l67)?, rng);
+                let p6 = pick(circle_circle_both(p5, l56, p7, l67)?, rng);
                 out.extend_from_slice(&[p6, p7]);
             } else {
                 let p6 = add(p5, scale(dir(rng), rng.random_range(1.0..r)));
@@ -307,7 +304,7 @@ fn random_layout(t: Topology, rng: &mut ChaCha8Rng) -> Option<Vec<P2>> {
             let p7 = add(p5, scale(dir(rng), rng.random_range(1.0..r)));
             let l56: f64 = rng.random_range(1.0..r);
             let l67: f64 = rng.random_range(1.0..r);
-            let p6 = pick(both(p5, l56, p7, l67)?, rng);
+            let p6 = pick(circle_circle_both(p5, l56, p7, l67)?, rng);
             out.extend_from_slice(&[p1, p2, p3, p4, p5, p6, p7]);
         }
     }

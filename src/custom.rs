@@ -360,7 +360,7 @@ impl DesignSpace for CustomTopology {
         let rest = |i: usize, j: usize| {
             self.rigid
                 .iter()
-                .position(|&p| p == (i.min(j), i.max(j)) || p == (i, j) || p == (j, i))
+                .position(|&p| p == (i, j) || p == (j, i))
                 .map_or_else(|| Self::dist(&layout, i, j), |k| v[k])
         };
         let mut lengths: Vec<f64> = v[..nr].to_vec();

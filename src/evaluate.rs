@@ -10,7 +10,6 @@ use wing_power::{CycleSamples, CycleSummary, Flapping, WingModel};
 
 use std::sync::Arc;
 
-use crate::baseline::GRASHOF_OFFSET;
 use crate::error::FlapError;
 use crate::space::DesignSpace;
 use crate::topology::{P2, Topology};
@@ -381,6 +380,3 @@ impl Evaluator {
         self.evaluate_layout(&layout, force_aero)
     }
 }
-
-/// The Grashof offset used by the constraints (re-exported for reports).
-pub const GRASHOF: f64 = GRASHOF_OFFSET;

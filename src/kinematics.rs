@@ -6,7 +6,9 @@
 //! synthesis of the reconstructed baselines.
 
 use crate::topology::Topology;
-use crate::topology::geometry::{P2, add, dist, norm, positive, rotate, scale, signed_angle, sub};
+use crate::topology::geometry::{
+    P2, add, circle_circle_both, dist, norm, positive, rotate, scale, signed_angle, sub,
+};
 
 /// One revolution of a topology solved by dyads.
 #[derive(Debug, Clone)]
@@ -17,24 +19,6 @@ pub struct DyadCycle {
     pub phi: Vec<f64>,
     /// Node positions per step.
     pub nodes: Vec<Vec<P2>>,
-}
-
-/// Both intersections of circle (c1, r1) and (c2, r2).
-fn both(c1: P2, r1: f64, c2: P2, r2: f64) -> Option<[P2; 2]> {
-    let d = dist(c1, c2);
-    if !positive(d) {
-        return None;
-    }
-    let a = (r1 * r1 - r2 * r2 + d * d) / (2.0 * d);
-    let h2 = r1 * r1 - a * a;
-    if h2 < 0.0 {
-        return None;
-    }
-    let h = h2.sqrt();
-    let ex = scale(sub(c2, c1), 1.0 / d);
-    let ey = [-ex[1], ex[0]];
-    let m = add(c1, scale(ex, a));
-    Some([add(m, scale(ey, h)), add(m, scale(ey, -h))])
 }
 
 fn nearest(cands: [P2; 2], prev: P2) -> P2 {
@@ -75,11 +59,11 @@ pub fn solve(topology: Topology, layout: &[P2], steps: usize) -> Option<DyadCycl
         p[1] = [r12 * th.cos(), r12 * th.sin()];
         match topology {
             Topology::D | Topology::C => {
-                p[2] = nearest(both(p[1], l(2, 3), n(4), l(3, 4))?, prev[2]);
+                p[2] = nearest(circle_circle_both(p[1], l(2, 3), n(4), l(3, 4))?, prev[2]);
                 let u43 = scale(sub(p[2], n(4)), 1.0 / l(3, 4));
                 p[4] = add(n(4), scale(rotate(u43, ang345), l(4, 5)));
                 if topology == Topology::D {
-                    p[5] = nearest(both(p[4], l(5, 6), n(7), l(6, 7))?, prev[5]);
+                    p[5] = nearest(circle_circle_both(p[4], l(5, 6), n(7), l(6, 7))?, prev[5]);
                 }
             }
             Topology::K => {
@@ -97,7 +81,7 @@ pub fn solve(topology: Topology, layout: &[P2], steps: usize) -> Option<DyadCycl
                 }
                 let u43 = scale(sub(p[2], n(4)), 1.0 / d43);
                 p[4] = add(n(4), scale(rotate(u43, ang345), l(4, 5)));
-                p[5] = nearest(both(p[4], l(5, 6), n(7), l(6, 7))?, prev[5]);
+                p[5] = nearest(circle_circle_both(p[4], l(5, 6), n(7), l(6, 7))?, prev[5]);
             }
         }
         let v = sub(p[out_tip - 1], p[out_pivot - 1]);

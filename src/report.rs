@@ -49,8 +49,8 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     // drawn first so that the front stays visible on top of them.
     for tr in &r.shortlist {
         if !tr.lift_power_cloud.is_empty() {
-            let label = if Some(tr.design) == r.selected {
-                format!("±{} mm samples (shortlist)", tr.tolerance_mm)
+            let label = if Some(tr.stats.design) == r.selected {
+                format!("±{} mm samples (shortlist)", tr.stats.tolerance_mm)
             } else {
                 String::new()
             };
@@ -72,14 +72,16 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     // The selected design's tolerance cloud at its own scale.
     if let (Some(s), Some(tr)) = (
         sel,
-        r.shortlist.iter().find(|x| Some(x.design) == r.selected),
+        r.shortlist
+            .iter()
+            .find(|x| Some(x.stats.design) == r.selected),
     ) && !tr.lift_power_cloud.is_empty()
     {
         xy_plot(
             &dir.file("tolerance_cloud.svg"),
             &format!(
                 "{}: selected design, ±{} mm samples at 15 Hz",
-                r.label, tr.tolerance_mm
+                r.label, tr.stats.tolerance_mm
             ),
             "mean power P (W)",
             "mean lift L (N)",
@@ -103,7 +105,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
         )];
         for (k, tr) in r.shortlist.iter().enumerate() {
             s.push(Series::new(
-                format!("tolerance cloud, design {}", tr.design),
+                format!("tolerance cloud, design {}", tr.stats.design),
                 tr.clouds.clone(),
                 Mark::Dots,
                 (k + 1) % 5 + 1,
@@ -128,7 +130,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
                 "",
                 r.tolerance
                     .iter()
-                    .map(|x| (x.design as f64, x.singular_pct))
+                    .map(|x| (x.stats.design as f64, x.stats.singular_pct))
                     .collect(),
                 Mark::Dots,
                 0,
@@ -214,14 +216,14 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     // Tolerance histograms of the selected design.
     if let Some(tr) = r
         .selected
-        .and_then(|i| r.tolerance.iter().find(|x| x.design == i))
+        .and_then(|i| r.tolerance.iter().find(|x| x.stats.design == i))
     {
         let fti: Vec<f64> = tr.kinematic_cloud.iter().map(|p| p.0).collect();
         let phi: Vec<f64> = tr.kinematic_cloud.iter().map(|p| p.1).collect();
         if !fti.is_empty() {
             histogram(
                 &dir.file("tolerance_fti.svg"),
-                &format!("{t} selected: FTI_cr in ±{} mm", tr.tolerance_mm),
+                &format!("{t} selected: FTI_cr in ±{} mm", tr.stats.tolerance_mm),
                 "FTI_cr",
                 &fti,
                 15,
@@ -229,7 +231,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
             )?;
             histogram(
                 &dir.file("tolerance_phi0.svg"),
-                &format!("{t} selected: φ0 in ±{} mm", tr.tolerance_mm),
+                &format!("{t} selected: φ0 in ±{} mm", tr.stats.tolerance_mm),
                 "φ0 (deg)",
                 &phi,
                 15,
@@ -284,19 +286,19 @@ pub fn markdown(r: &WorkflowResult) -> String {
     let _ = writeln!(s, "|---|---|---|---|---|---|");
     let sel_rows = r
         .selected
-        .and_then(|i| r.shortlist.iter().find(|x| x.design == i))
+        .and_then(|i| r.shortlist.iter().find(|x| x.stats.design == i))
         .into_iter()
         .chain(r.recheck.iter());
     for x in sel_rows {
         let _ = writeln!(
             s,
             "| ±{} | {:.0} | {:.0} | {:.0} | {} | {} |",
-            x.tolerance_mm,
-            x.singular_pct,
-            x.amplitude_violation_pct,
-            x.fti_violation_pct,
-            pm(x.saving_mean_pct, x.saving_sd_pct),
-            pm(x.torque_change_mean_pct, x.torque_change_sd_pct)
+            x.stats.tolerance_mm,
+            x.stats.singular_pct,
+            x.stats.amplitude_violation_pct,
+            x.stats.fti_violation_pct,
+            pm(x.stats.saving_mean_pct, x.stats.saving_sd_pct),
+            pm(x.stats.torque_change_mean_pct, x.stats.torque_change_sd_pct)
         );
     }
     let _ = writeln!(
@@ -335,8 +337,10 @@ pub fn markdown(r: &WorkflowResult) -> String {
         let sing = r
             .tolerance
             .iter()
-            .find(|x| x.design == i)
-            .map_or("—".to_string(), |x| format!("{:.0}", x.singular_pct));
+            .find(|x| x.stats.design == i)
+            .map_or("—".to_string(), |x| {
+                format!("{:.0}", x.stats.singular_pct)
+            });
         let _ = writeln!(
             s,
             "| {i} | {:.1} | {:.2} | {:.2} | {:.3} | {:.2} | {:.1} | {:.1} | {:.0} | {sing} |",

@@ -52,9 +52,10 @@ pub(crate) fn side(a: P2, b: P2, p: P2) -> f64 {
     }
 }
 
-/// The intersection of circle (c1, r1) and circle (c2, r2) that lies on side
-/// `s` of the directed line c1→c2; `None` when the circles do not meet.
-pub(crate) fn circle_circle(c1: P2, r1: f64, c2: P2, r2: f64, s: f64) -> Option<P2> {
+/// Both intersections of circle (c1, r1) and circle (c2, r2): first the one
+/// on the left of the directed line c1→c2, then the one on its right;
+/// `None` when the circles do not meet.
+pub(crate) fn circle_circle_both(c1: P2, r1: f64, c2: P2, r2: f64) -> Option<[P2; 2]> {
     let d = dist(c1, c2);
     if !positive(d) || !positive(r1) || !positive(r2) {
         return None;
@@ -64,9 +65,17 @@ pub(crate) fn circle_circle(c1: P2, r1: f64, c2: P2, r2: f64, s: f64) -> Option<
     if h2 < 0.0 {
         return None;
     }
+    let h = h2.sqrt();
     let ex = scale(sub(c2, c1), 1.0 / d);
     let ey = [-ex[1], ex[0]];
-    Some(add(add(c1, scale(ex, a)), scale(ey, s * h2.sqrt())))
+    let m = add(c1, scale(ex, a));
+    Some([add(m, scale(ey, h)), add(m, scale(ey, -h))])
+}
+
+/// The intersection of circle (c1, r1) and circle (c2, r2) that lies on side
+/// `s` of the directed line c1→c2 (+1 left, −1 right).
+pub(crate) fn circle_circle(c1: P2, r1: f64, c2: P2, r2: f64, s: f64) -> Option<P2> {
+    circle_circle_both(c1, r1, c2, r2).map(|b| if s >= 0.0 { b[0] } else { b[1] })
 }
 
 /// The intersection of circle (c, r) with the vertical line x = x0 whose y is

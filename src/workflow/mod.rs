@@ -37,7 +37,9 @@ use std::sync::Arc;
 use crate::space::DesignSpace;
 use crate::topology::{P2, Topology};
 pub use problems::{ParetoProblem, SeedProblem, design_bounds};
-pub use robust::{Reference, SelectionRule, ToleranceRecord, ToleranceSettings, tolerance_study};
+pub use robust::{
+    Reference, SelectionRule, ToleranceRecord, ToleranceSettings, ToleranceStats, tolerance_study,
+};
 
 /// Settings of a workflow run.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -448,7 +450,10 @@ pub fn run_space(
     let tolerance = journal.records().to_vec();
     dir.write_csv(
         "tolerance.csv",
-        &tolerance.iter().map(ToleranceRow::from).collect::<Vec<_>>(),
+        &tolerance
+            .iter()
+            .map(|r| r.stats.clone())
+            .collect::<Vec<_>>(),
     )?;
     lap("tolerance", &mut timings);
 
@@ -478,7 +483,10 @@ pub fn run_space(
     let shortlist = sj.records().to_vec();
     dir.write_csv(
         "shortlist.csv",
-        &shortlist.iter().map(ToleranceRow::from).collect::<Vec<_>>(),
+        &shortlist
+            .iter()
+            .map(|r| r.stats.clone())
+            .collect::<Vec<_>>(),
     )?;
     let selected = shortlist
         .iter()
@@ -488,7 +496,7 @@ pub fn run_space(
                 .score(a)
                 .total_cmp(&config.selection.score(b))
         })
-        .map(|r| r.design);
+        .map(|r| r.stats.design);
     lap("selection", &mut timings);
     let recheck = match selected {
         None => None,
@@ -502,7 +510,7 @@ pub fn run_space(
                 let r =
                     tolerance_study(&evaluator, i, &pareto[i].layout, settings, Some(reference))?;
                 dir.write_json("recheck.json", &r)?;
-                dir.write_csv("recheck.csv", &[ToleranceRow::from(&r)])?;
+                dir.write_csv("recheck.csv", std::slice::from_ref(&r.stats))?;
                 Some(r)
             }
         },
@@ -582,67 +590,4 @@ pub struct SeedRow {
     pub fti_cr: f64,
     /// The design vector, space-separated.
     pub design: String,
-}
-
-/// One CSV row of a tolerance study.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-pub struct ToleranceRow {
-    /// Pareto index of the design.
-    pub design: usize,
-    /// ± tolerance, mm.
-    pub tolerance_mm: f64,
-    /// Samples.
-    pub samples: usize,
-    /// Singular share, %.
-    pub singular_pct: f64,
-    /// Defective share, %.
-    pub defective_pct: f64,
-    /// Amplitude violations among non-singular samples, %.
-    pub amplitude_violation_pct: f64,
-    /// FTI violations among non-singular samples, %.
-    pub fti_violation_pct: f64,
-    /// QRR-band violations, %.
-    pub qrr_violation_pct: f64,
-    /// Grashof violations, %.
-    pub grashof_violation_pct: f64,
-    /// Mean FTI_cr.
-    pub fti_mean: f64,
-    /// Sd of FTI_cr.
-    pub fti_sd: f64,
-    /// Mean φ0, degrees.
-    pub phi0_mean_deg: f64,
-    /// Sd of φ0, degrees.
-    pub phi0_sd_deg: f64,
-    /// Mean power saving, % (empty without aerodynamics).
-    pub saving_mean_pct: Option<f64>,
-    /// Sd of the power saving, %.
-    pub saving_sd_pct: Option<f64>,
-    /// Mean torque change, %.
-    pub torque_change_mean_pct: Option<f64>,
-    /// Sd of the torque change, %.
-    pub torque_change_sd_pct: Option<f64>,
-}
-
-impl From<&ToleranceRecord> for ToleranceRow {
-    fn from(r: &ToleranceRecord) -> Self {
-        Self {
-            design: r.design,
-            tolerance_mm: r.tolerance_mm,
-            samples: r.samples,
-            singular_pct: r.singular_pct,
-            defective_pct: r.defective_pct,
-            amplitude_violation_pct: r.amplitude_violation_pct,
-            fti_violation_pct: r.fti_violation_pct,
-            qrr_violation_pct: r.qrr_violation_pct,
-            grashof_violation_pct: r.grashof_violation_pct,
-            fti_mean: r.fti_mean,
-            fti_sd: r.fti_sd,
-            phi0_mean_deg: r.phi0_mean_deg,
-            phi0_sd_deg: r.phi0_sd_deg,
-            saving_mean_pct: r.saving_mean_pct,
-            saving_sd_pct: r.saving_sd_pct,
-            torque_change_mean_pct: r.torque_change_mean_pct,
-            torque_change_sd_pct: r.torque_change_sd_pct,
-        }
-    }
 }

@@ -19,10 +19,10 @@ pub struct Reference {
     pub target_lift: f64,
 }
 
-/// Robustness of one design in one tolerance band.
+/// Summary statistics of one design in one tolerance band (one CSV row).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct ToleranceRecord {
-    /// Index of the design in the Pareto set (or `usize::MAX` for the baseline).
+pub struct ToleranceStats {
+    /// Index of the design in the Pareto set.
     pub design: usize,
     /// Tolerance ± in mm (crank = `crank_mm`).
     pub tolerance_mm: f64,
@@ -40,16 +40,20 @@ pub struct ToleranceRecord {
     pub qrr_violation_pct: f64,
     /// Non-singular samples violating Grashof (with offset), %.
     pub grashof_violation_pct: f64,
-    /// Mean and standard deviation of FTI_cr over non-singular samples.
+    /// Mean FTI_cr over non-singular samples (NaN when every sample is singular).
+    #[serde(deserialize_with = "nan_from_null")]
     pub fti_mean: f64,
     /// Standard deviation of FTI_cr.
+    #[serde(deserialize_with = "nan_from_null")]
     pub fti_sd: f64,
     /// Mean φ0 over non-singular samples, degrees.
+    #[serde(deserialize_with = "nan_from_null")]
     pub phi0_mean_deg: f64,
     /// Standard deviation of φ0, degrees.
+    #[serde(deserialize_with = "nan_from_null")]
     pub phi0_sd_deg: f64,
-    /// Mean and standard deviation of the power saving vs the reference at
-    /// the target lift, % (only when the aerodynamics were run).
+    /// Mean power saving vs the reference at the target lift, % (only when
+    /// the aerodynamics were run).
     pub saving_mean_pct: Option<f64>,
     /// Standard deviation of the power saving, %.
     pub saving_sd_pct: Option<f64>,
@@ -57,6 +61,21 @@ pub struct ToleranceRecord {
     pub torque_change_mean_pct: Option<f64>,
     /// Standard deviation of the torque change, %.
     pub torque_change_sd_pct: Option<f64>,
+}
+
+/// JSON writes NaN as `null`; read it back as NaN so that a journal with an
+/// all-singular design still resumes.
+fn nan_from_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
+}
+
+/// Robustness of one design in one tolerance band: the statistics and the
+/// per-sample clouds the figures need.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ToleranceRecord {
+    /// Summary statistics.
+    #[serde(flatten)]
+    pub stats: ToleranceStats,
     /// Per-sample (power saving %, torque change %) of the non-singular samples.
     pub clouds: Vec<(f64, f64)>,
     /// Per-sample (FTI_cr, φ0 deg) of the non-singular samples.
@@ -180,23 +199,25 @@ pub fn tolerance_study(
         viol("defective") * nonsing / settings.samples.max(1) as f64
     };
     Ok(ToleranceRecord {
-        design,
-        tolerance_mm: settings.tolerance_mm,
-        samples: settings.samples,
-        singular_pct: pct(report.failure_share("singular")),
-        defective_pct,
-        amplitude_violation_pct: viol("amplitude"),
-        fti_violation_pct: viol("fti"),
-        qrr_violation_pct: viol("qrr"),
-        grashof_violation_pct: viol("grashof"),
-        fti_mean: m("fti_cr").map_or(f64::NAN, |s| s.mean),
-        fti_sd: m("fti_cr").map_or(f64::NAN, |s| s.std_dev),
-        phi0_mean_deg: m("phi0_deg").map_or(f64::NAN, |s| s.mean),
-        phi0_sd_deg: m("phi0_deg").map_or(f64::NAN, |s| s.std_dev),
-        saving_mean_pct: m("power_saving_pct").map(|s| s.mean),
-        saving_sd_pct: m("power_saving_pct").map(|s| s.std_dev),
-        torque_change_mean_pct: m("torque_change_pct").map(|s| s.mean),
-        torque_change_sd_pct: m("torque_change_pct").map(|s| s.std_dev),
+        stats: ToleranceStats {
+            design,
+            tolerance_mm: settings.tolerance_mm,
+            samples: settings.samples,
+            singular_pct: pct(report.failure_share("singular")),
+            defective_pct,
+            amplitude_violation_pct: viol("amplitude"),
+            fti_violation_pct: viol("fti"),
+            qrr_violation_pct: viol("qrr"),
+            grashof_violation_pct: viol("grashof"),
+            fti_mean: m("fti_cr").map_or(f64::NAN, |s| s.mean),
+            fti_sd: m("fti_cr").map_or(f64::NAN, |s| s.std_dev),
+            phi0_mean_deg: m("phi0_deg").map_or(f64::NAN, |s| s.mean),
+            phi0_sd_deg: m("phi0_deg").map_or(f64::NAN, |s| s.std_dev),
+            saving_mean_pct: m("power_saving_pct").map(|s| s.mean),
+            saving_sd_pct: m("power_saving_pct").map(|s| s.std_dev),
+            torque_change_mean_pct: m("torque_change_pct").map(|s| s.mean),
+            torque_change_sd_pct: m("torque_change_pct").map(|s| s.std_dev),
+        },
         clouds,
         kinematic_cloud,
         lift_power_cloud,
@@ -248,23 +269,23 @@ impl SelectionRule {
         if records.is_empty() {
             return Vec::new();
         }
-        let mut sing: Vec<f64> = records.iter().map(|r| r.singular_pct).collect();
+        let mut sing: Vec<f64> = records.iter().map(|r| r.stats.singular_pct).collect();
         sing.sort_by(f64::total_cmp);
         let q = ((sing.len() - 1) as f64 * self.singular_quantile).round() as usize;
         let cut = sing[q];
         let mut by_sing: Vec<&ToleranceRecord> = records.iter().collect();
-        by_sing.sort_by(|a, b| a.singular_pct.total_cmp(&b.singular_pct));
+        by_sing.sort_by(|a, b| a.stats.singular_pct.total_cmp(&b.stats.singular_pct));
         let mut kept: Vec<&ToleranceRecord> = by_sing
             .iter()
             .copied()
-            .filter(|r| r.singular_pct <= cut)
+            .filter(|r| r.stats.singular_pct <= cut)
             .collect();
         if kept.len() < self.min_keep {
             kept = by_sing.iter().copied().take(self.min_keep).collect();
         }
         let ok = |r: &&ToleranceRecord| {
-            r.fti_mean >= fti_min - self.fti_slack
-                && r.phi0_mean_deg >= phi_min_deg - self.phi0_slack_deg
+            r.stats.fti_mean >= fti_min - self.fti_slack
+                && r.stats.phi0_mean_deg >= phi_min_deg - self.phi0_slack_deg
         };
         let mut good: Vec<&ToleranceRecord> = kept.iter().copied().filter(ok).collect();
         if good.is_empty() {
@@ -272,19 +293,23 @@ impl SelectionRule {
             let mut k = kept.clone();
             k.sort_by(|a, b| {
                 let s = |r: &ToleranceRecord| {
-                    (r.fti_mean - fti_min).min(0.0)
-                        + (r.phi0_mean_deg - phi_min_deg).min(0.0) / 10.0
+                    (r.stats.fti_mean - fti_min).min(0.0)
+                        + (r.stats.phi0_mean_deg - phi_min_deg).min(0.0) / 10.0
                 };
                 s(b).total_cmp(&s(a))
             });
             good = k.into_iter().take(self.shortlist.max(1)).collect();
         }
-        let saving =
-            |r: &ToleranceRecord| savings.get(r.design).copied().unwrap_or(f64::NEG_INFINITY);
+        let saving = |r: &ToleranceRecord| {
+            savings
+                .get(r.stats.design)
+                .copied()
+                .unwrap_or(f64::NEG_INFINITY)
+        };
         good.sort_by(|a, b| saving(b).total_cmp(&saving(a)));
         good.iter()
             .take(self.shortlist.max(1))
-            .map(|r| r.design)
+            .map(|r| r.stats.design)
             .collect()
     }
 
@@ -293,10 +318,10 @@ impl SelectionRule {
     /// times (mean + sd) of any torque increase. Higher is better.
     pub fn score(&self, r: &ToleranceRecord) -> f64 {
         match (
-            r.saving_mean_pct,
-            r.saving_sd_pct,
-            r.torque_change_mean_pct,
-            r.torque_change_sd_pct,
+            r.stats.saving_mean_pct,
+            r.stats.saving_sd_pct,
+            r.stats.torque_change_mean_pct,
+            r.stats.torque_change_sd_pct,
         ) {
             (Some(sm), Some(ss), Some(tm), Some(ts)) => {
                 sm - ss - self.torque_weight * (tm + ts).max(0.0)
@@ -312,23 +337,25 @@ mod tests {
 
     fn rec(design: usize, sing: f64, fti: f64, phi0: f64) -> ToleranceRecord {
         ToleranceRecord {
-            design,
-            tolerance_mm: 0.5,
-            samples: 100,
-            singular_pct: sing,
-            defective_pct: 0.0,
-            amplitude_violation_pct: 0.0,
-            fti_violation_pct: 0.0,
-            qrr_violation_pct: 0.0,
-            grashof_violation_pct: 0.0,
-            fti_mean: fti,
-            fti_sd: 0.0,
-            phi0_mean_deg: phi0,
-            phi0_sd_deg: 0.0,
-            saving_mean_pct: None,
-            saving_sd_pct: None,
-            torque_change_mean_pct: None,
-            torque_change_sd_pct: None,
+            stats: ToleranceStats {
+                design,
+                tolerance_mm: 0.5,
+                samples: 100,
+                singular_pct: sing,
+                defective_pct: 0.0,
+                amplitude_violation_pct: 0.0,
+                fti_violation_pct: 0.0,
+                qrr_violation_pct: 0.0,
+                grashof_violation_pct: 0.0,
+                fti_mean: fti,
+                fti_sd: 0.0,
+                phi0_mean_deg: phi0,
+                phi0_sd_deg: 0.0,
+                saving_mean_pct: None,
+                saving_sd_pct: None,
+                torque_change_mean_pct: None,
+                torque_change_sd_pct: None,
+            },
             clouds: vec![],
             kinematic_cloud: vec![],
             lift_power_cloud: vec![],
@@ -357,15 +384,32 @@ mod tests {
     }
 
     #[test]
+    fn an_all_singular_record_survives_a_json_round_trip() {
+        // No non-singular sample: the means are NaN, which JSON writes as null.
+        let mut r = rec(7, 100.0, f64::NAN, f64::NAN);
+        r.stats.fti_sd = f64::NAN;
+        r.stats.phi0_sd_deg = f64::NAN;
+        let text = serde_json::to_string(&r).unwrap();
+        assert!(text.contains("\"fti_mean\":null"), "{text}");
+        let back: ToleranceRecord = serde_json::from_str(&text).unwrap();
+        assert!(back.stats.fti_mean.is_nan() && back.stats.phi0_mean_deg.is_nan());
+        assert_eq!(back.stats.design, 7);
+        assert_eq!(back.stats.singular_pct, 100.0);
+        // The flattened record and a plain statistics row share their keys.
+        let row: ToleranceStats = serde_json::from_str(&text).unwrap();
+        assert_eq!(row.design, 7);
+    }
+
+    #[test]
     fn score_prefers_saving_and_penalizes_torque() {
         let rule = SelectionRule::default();
         let mut a = rec(0, 0.0, 0.7, 125.0);
-        a.saving_mean_pct = Some(30.0);
-        a.saving_sd_pct = Some(3.0);
-        a.torque_change_mean_pct = Some(50.0);
-        a.torque_change_sd_pct = Some(10.0);
+        a.stats.saving_mean_pct = Some(30.0);
+        a.stats.saving_sd_pct = Some(3.0);
+        a.stats.torque_change_mean_pct = Some(50.0);
+        a.stats.torque_change_sd_pct = Some(10.0);
         let mut b = a.clone();
-        b.torque_change_mean_pct = Some(-10.0);
+        b.stats.torque_change_mean_pct = Some(-10.0);
         assert!((rule.score(&a) - (27.0 - 6.0)).abs() < 1e-12);
         assert!((rule.score(&b) - 27.0).abs() < 1e-12);
         assert!(rule.score(&rec(0, 0.0, 0.7, 125.0)).is_infinite());
