@@ -4,6 +4,10 @@
 //! ```text
 //! cargo run --release -p uvlm2d --example validation            # tables, plot
 //! cargo run --release -p uvlm2d --example validation -- --grid  # + S1 grid (slow)
+//! cargo run --release -p uvlm2d --example validation -- --grid-fine  # only the
+//!     finest S1 points (60,6), (80,4), (80,6): about 25 min on one core
+//! cargo run --release -p uvlm2d --example validation -- --drift  # only the
+//!     9-cycle periodicity study with and without truncation
 //! ```
 
 use std::f64::consts::{PI, TAU};
@@ -209,7 +213,7 @@ fn hover_tables() {
     println!();
 }
 
-fn grid() {
+fn grid(points: &[(usize, usize)]) {
     println!("### Convergence grid (paper S1), standard hover case, 3 cycles\n");
     println!("| N | N_t | steps/cycle | C̄_L | C̄_D | time (s) |");
     println!("|---|---|---|---|---|---|");
@@ -217,17 +221,7 @@ fn grid() {
         SinusoidalSweep::standard(),
         FruitFlyPitch::new(PitchRotation::Symmetric),
     );
-    for (n, nt) in [
-        (20, 2),
-        (20, 4),
-        (40, 2),
-        (20, 6),
-        (60, 2),
-        (40, 4),
-        (80, 2),
-        (40, 6),
-        (60, 4),
-    ] {
+    for &(n, nt) in points {
         let t0 = Instant::now();
         let sol = solve(
             &kin,
@@ -319,13 +313,86 @@ fn plot() {
     }
 }
 
+/// Cycle means over nine cycles (paper Fig. S2) with the paper's truncation
+/// and without any, and the least-squares slope of the untruncated means
+/// over cycles 2–9.
+fn drift() {
+    println!("### Periodicity over 9 cycles, symmetric rotation, N = 20, N_t = 2\n");
+    println!("| cycle | C̄_L truncated | C̄_D truncated | C̄_L untruncated | C̄_D untruncated |");
+    println!("|---|---|---|---|---|");
+    let kin = Hover::new(
+        SinusoidalSweep::standard(),
+        FruitFlyPitch::new(PitchRotation::Symmetric),
+    );
+    let cfg = SolverConfig::default().with_cycles(9.0);
+    let t0 = Instant::now();
+    let on = solve(&kin, &cfg).unwrap().cycle_means();
+    let t_on = t0.elapsed().as_secs_f64();
+    let t0 = Instant::now();
+    let off = solve(&kin, &cfg.with_wake_limit(WakeLimit::Unlimited))
+        .unwrap()
+        .cycle_means();
+    let t_off = t0.elapsed().as_secs_f64();
+    for (i, (a, b)) in on.iter().zip(&off).enumerate() {
+        println!(
+            "| {} | {:.3} | {:.3} | {:.3} | {:.3} |",
+            i + 1,
+            a.c_l,
+            a.c_d,
+            b.c_l,
+            b.c_d
+        );
+    }
+    let slope = |v: &[f64]| {
+        let n = v.len() as f64;
+        let xm = (n - 1.0) / 2.0;
+        let ym = v.iter().sum::<f64>() / n;
+        let (mut sxy, mut sxx) = (0.0, 0.0);
+        for (i, y) in v.iter().enumerate() {
+            sxy += (i as f64 - xm) * (y - ym);
+            sxx += (i as f64 - xm).powi(2);
+        }
+        sxy / sxx
+    };
+    let lift = |m: &[uvlm2d::CycleMeans]| m[1..].iter().map(|c| c.c_l).collect::<Vec<_>>();
+    let spread = |v: &[f64]| {
+        v.iter().copied().fold(f64::MIN, f64::max) - v.iter().copied().fold(f64::MAX, f64::min)
+    };
+    println!(
+        "\nCycles 2–9: C̄_L slope per cycle {:+.4} truncated, {:+.4} untruncated; \
+         max − min {:.3} truncated, {:.3} untruncated. Times {t_on:.1} s / {t_off:.1} s.\n",
+        slope(&lift(&on)),
+        slope(&lift(&off)),
+        spread(&lift(&on)),
+        spread(&lift(&off)),
+    );
+}
+
 fn main() {
-    let with_grid = std::env::args().any(|a| a == "--grid");
+    let has = |flag: &str| std::env::args().any(|a| a == flag);
+    if has("--grid-fine") {
+        grid(&[(60, 6), (80, 4), (80, 6)]);
+        return;
+    }
+    if has("--drift") {
+        drift();
+        return;
+    }
     wagner_table();
     theodorsen_table();
     hover_tables();
     plot();
-    if with_grid {
-        grid();
+    if has("--grid") {
+        grid(&[
+            (20, 2),
+            (20, 4),
+            (40, 2),
+            (20, 6),
+            (60, 2),
+            (40, 4),
+            (80, 2),
+            (40, 6),
+            (60, 4),
+        ]);
     }
 }

@@ -19,8 +19,10 @@ use pulp::{Arch, Simd, WithSimd};
 /// (so the wake's self-induction conserves linear impulse exactly).
 /// Outputs are overwritten. All slices must have the same length.
 ///
-/// About 22 floating-point operations plus one reciprocal square root per
-/// pair.
+/// Per 8 pairs (one AVX-512 vector) 19 vector instructions: 2 subtractions,
+/// 5 multiplications, 11 FMAs and one reciprocal-square-root estimate; rows
+/// are processed four at a time so each column vector is loaded and stored
+/// once per four rows.
 ///
 /// # Panics
 /// If the slices do not all have the same length.
@@ -163,16 +165,61 @@ pub(crate) fn self_induction_parallel(
     }
 }
 
+/// 1/√q on a SIMD vector. A trait with an always-inlined method rather than a
+/// closure: the body must be inlined into the target-feature function that
+/// runs the kernel, or its intrinsics become out-of-line calls (a closure is
+/// inlined at the compiler's discretion, and was not in the solver).
+trait InvSqrt<S: Simd>: Copy {
+    fn inv_sqrt(self, q: S::f64s) -> S::f64s;
+}
+
+/// Correctly rounded `1/sqrt(q)`, for every instruction set.
+#[derive(Clone, Copy)]
+struct DivSqrt<S>(S);
+
+impl<S: Simd> InvSqrt<S> for DivSqrt<S> {
+    #[inline(always)]
+    fn inv_sqrt(self, q: S::f64s) -> S::f64s {
+        let simd = self.0;
+        simd.div_f64s(simd.splat_f64s(1.0), simd.sqrt_f64s(q))
+    }
+}
+
+/// AVX-512: the 14-bit hardware estimate refined to second order.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy)]
+struct Rsqrt14(pulp::x86::V4);
+
+#[cfg(target_arch = "x86_64")]
+impl InvSqrt<pulp::x86::V4> for Rsqrt14 {
+    #[inline(always)]
+    fn inv_sqrt(self, q: pulp::f64x8) -> pulp::f64x8 {
+        use pulp::bytemuck::cast;
+        let v4 = self.0;
+        // y = y0 (1 − e)^{-1/2} with e = 1 − q y0², expanded to second order
+        // in e: |e| ≤ 2⁻¹³ for the 14-bit estimate, so the remainder
+        // (5/16)e³ is below 6e-13 relative. This truncation uses every
+        // intermediate once after its last copy, which saves a register move
+        // and an FMA per vector against the fourth-order form (≈ 1 ulp).
+        let y0: pulp::f64x8 = cast(v4.avx512f._mm512_rsqrt14_pd(cast(q)));
+        let e = v4.mul_add_e_f64s(v4.neg_f64s(q), v4.mul_f64s(y0, y0), v4.splat_f64s(1.0));
+        let y0e = v4.mul_f64s(y0, e);
+        let p = v4.mul_add_e_f64s(e, v4.splat_f64s(0.375), v4.splat_f64s(0.5));
+        v4.mul_add_e_f64s(y0e, p, y0)
+    }
+}
+
 /// A kernel written once for every instruction set; `rsqrt` computes 1/√q.
 trait Kernel {
     type Output;
-    fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) -> Self::Output;
+    fn run<S: Simd>(self, simd: S, rsqrt: impl InvSqrt<S>) -> Self::Output;
 }
 
 /// Runs a kernel on the best instruction set of this CPU. On AVX-512 the
 /// reciprocal square root is the hardware 14-bit estimate refined by a
-/// fourth-order correction (about one ulp), which avoids the slow divider;
-/// elsewhere it is `1/sqrt(q)`.
+/// second-order correction (relative error below 6e-13, far below the
+/// model's discretization error), which avoids the slow divider; elsewhere
+/// it is `1/sqrt(q)` (correctly rounded).
 fn dispatch<K: Kernel>(arch: Arch, kernel: K) -> K::Output {
     #[cfg(target_arch = "x86_64")]
     if let Arch::V4(v4) = arch {
@@ -188,8 +235,7 @@ impl<K: Kernel> WithSimd for Generic<K> {
 
     #[inline(always)]
     fn with_simd<S: Simd>(self, simd: S) -> K::Output {
-        let one = simd.splat_f64s(1.0);
-        self.0.run(simd, |q| simd.div_f64s(one, simd.sqrt_f64s(q)))
+        self.0.run(simd, DivSqrt(simd))
     }
 }
 
@@ -205,24 +251,7 @@ impl<K: Kernel> pulp::NullaryFnOnce for V4Call<K> {
 
     #[inline(always)]
     fn call(self) -> K::Output {
-        use pulp::bytemuck::cast;
-        let v4 = self.v4;
-        let one = v4.splat_f64s(1.0);
-        let c1 = v4.splat_f64s(0.5);
-        let c2 = v4.splat_f64s(0.375);
-        let c3 = v4.splat_f64s(0.3125);
-        // y = y0 (1 − e)^{-1/2} with e = 1 − q y0², expanded to fourth order:
-        // |e| ≤ 2⁻¹³ for the 14-bit estimate, so the remainder (35/128)e⁴ is
-        // below 1e-16 and the result is within about one ulp. (A third-order
-        // step saves one instruction but leaves errors up to 6e-13; measured
-        // gain ~2 %, not worth it.)
-        let rsqrt = |q: pulp::f64x8| {
-            let y0: pulp::f64x8 = cast(v4.avx512f._mm512_rsqrt14_pd(cast(q)));
-            let e = v4.mul_add_e_f64s(v4.neg_f64s(q), v4.mul_f64s(y0, y0), one);
-            let p = v4.mul_add_e_f64s(e, v4.mul_add_e_f64s(e, c3, c2), c1);
-            v4.mul_add_e_f64s(v4.mul_f64s(y0, e), p, y0)
-        };
-        self.kernel.run(v4, rsqrt)
+        self.kernel.run(self.v4, Rsqrt14(self.v4))
     }
 }
 
@@ -240,7 +269,7 @@ impl Kernel for SelfInduction<'_> {
     type Output = ();
 
     #[inline(always)]
-    fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) {
+    fn run<S: Simd>(self, simd: S, rsqrt: impl InvSqrt<S>) {
         let Self {
             rows,
             x,
@@ -250,11 +279,11 @@ impl Kernel for SelfInduction<'_> {
             ux,
             uz,
         } = self;
-        let n = x.len();
         let lanes = core::mem::size_of::<S::f64s>() / core::mem::size_of::<f64>();
-        // When every array has the same alignment phase, start each row's
-        // vector loop on a vector boundary so that no load or store splits a
-        // cache line (the wake storage in the solver guarantees this).
+        // When every array has the same alignment phase, the shared column
+        // loop of a row block starts on a vector boundary so that no load or
+        // store splits a cache line (the solver's wake storage guarantees
+        // this); the partial vectors at both ends are masked.
         let phase = |p: *const f64| (p as usize / core::mem::size_of::<f64>()) % lanes;
         let p0 = phase(x.as_ptr());
         let aligned = [
@@ -266,73 +295,212 @@ impl Kernel for SelfInduction<'_> {
         ]
         .iter()
         .all(|&p| phase(p) == p0);
-        let half = simd.splat_f64s(0.5);
-        for i in rows {
-            let (xi, zi, gi, ci) = (x[i], z[i], gamma[i], core2[i]);
-            let start = i + 1;
-            let head = if aligned {
-                ((lanes - (p0 + start) % lanes) % lanes).min(n - start)
-            } else {
-                0
-            };
-            let mut sx = 0.0;
-            let mut sz = 0.0;
-            let scalar = |k: usize, ux: &mut [f64], uz: &mut [f64], sx: &mut f64, sz: &mut f64| {
-                let dx = x[k] - xi;
-                let dz = z[k] - zi;
-                let r2 = dx * dx + dz * dz;
-                let s = 0.5 * (ci + core2[k]);
-                let inv = 1.0 / (r2 * r2 + s * s).sqrt();
-                let tx = dz * inv;
-                let tz = dx * inv;
-                ux[k] -= gi * tx;
-                uz[k] += gi * tz;
-                *sx += gamma[k] * tx;
-                *sz -= gamma[k] * tz;
-            };
-            for k in start..start + head {
-                scalar(k, ux, uz, &mut sx, &mut sz);
-            }
-            let body = start + head;
-            let (xh, _) = S::as_simd_f64s(&x[body..]);
-            let (zh, _) = S::as_simd_f64s(&z[body..]);
-            let (gh, _) = S::as_simd_f64s(&gamma[body..]);
-            let (ch, _) = S::as_simd_f64s(&core2[body..]);
-            let nv = xh.len();
-            {
-                let (uxh, _) = S::as_mut_simd_f64s(&mut ux[body..]);
-                let (uzh, _) = S::as_mut_simd_f64s(&mut uz[body..]);
-                let vxi = simd.splat_f64s(xi);
-                let vzi = simd.splat_f64s(zi);
-                let vgi = simd.splat_f64s(gi);
-                let vngi = simd.splat_f64s(-gi);
-                let vhci = simd.splat_f64s(0.5 * ci);
-                let mut acc_x = simd.splat_f64s(0.0);
-                let mut acc_z = simd.splat_f64s(0.0);
-                for k in 0..nv {
-                    let dx = simd.sub_f64s(xh[k], vxi);
-                    let dz = simd.sub_f64s(zh[k], vzi);
-                    let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
-                    let s = simd.mul_add_e_f64s(ch[k], half, vhci);
-                    let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(s, s));
-                    let inv = rsqrt(q);
-                    let tx = simd.mul_f64s(dz, inv);
-                    let tz = simd.mul_f64s(dx, inv);
-                    // Velocity at k from i: Γ_i (−dz, dx)/√q; at i from k: Γ_k (dz, −dx)/√q.
-                    uxh[k] = simd.mul_add_e_f64s(vngi, tx, uxh[k]);
-                    uzh[k] = simd.mul_add_e_f64s(vgi, tz, uzh[k]);
-                    acc_x = simd.mul_add_e_f64s(gh[k], tx, acc_x);
-                    acc_z = simd.mul_add_e_f64s(simd.neg_f64s(gh[k]), tz, acc_z);
-                }
-                sx += simd.reduce_sum_f64s(acc_x);
-                sz += simd.reduce_sum_f64s(acc_z);
-            }
-            for k in body + nv * lanes..n {
-                scalar(k, ux, uz, &mut sx, &mut sz);
-            }
-            ux[i] += sx;
-            uz[i] += sz;
+        let mut arrays = Arrays {
+            x,
+            z,
+            gamma,
+            core2,
+            ux,
+            uz,
+        };
+        let mut i = rows.start;
+        while i + ROW_BLOCK <= rows.end {
+            row_block::<S, ROW_BLOCK>(simd, rsqrt, &mut arrays, i, aligned, p0, lanes);
+            i += ROW_BLOCK;
         }
+        while i < rows.end {
+            row_block::<S, 1>(simd, rsqrt, &mut arrays, i, aligned, p0, lanes);
+            i += 1;
+        }
+    }
+}
+
+/// Rows of the pair triangle processed together: each column vector is
+/// loaded and its velocities stored once per block instead of once per row,
+/// which keeps the kernel compute-bound for wakes larger than the L1 cache.
+const ROW_BLOCK: usize = 4;
+
+struct Arrays<'a> {
+    x: &'a [f64],
+    z: &'a [f64],
+    gamma: &'a [f64],
+    core2: &'a [f64],
+    ux: &'a mut [f64],
+    uz: &'a mut [f64],
+}
+
+impl Arrays<'_> {
+    /// One pair `i < k` in scalar arithmetic (the small triangle inside a
+    /// row block).
+    #[inline(always)]
+    fn pair(&mut self, i: usize, k: usize) {
+        let dx = self.x[k] - self.x[i];
+        let dz = self.z[k] - self.z[i];
+        let r2 = dx * dx + dz * dz;
+        let s = 0.5 * (self.core2[i] + self.core2[k]);
+        let inv = 1.0 / (r2 * r2 + s * s).sqrt();
+        let tx = dz * inv;
+        let tz = dx * inv;
+        // Velocity at k from i: Γ_i (−dz, dx)/√q; at i from k: Γ_k (dz, −dx)/√q.
+        self.ux[k] -= self.gamma[i] * tx;
+        self.uz[k] += self.gamma[i] * tz;
+        self.ux[i] += self.gamma[k] * tx;
+        self.uz[i] -= self.gamma[k] * tz;
+    }
+}
+
+/// Rows `i0..i0 + R` against every column `k ≥ i0 + R`, plus the pairs
+/// inside the block.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn row_block<S: Simd, const R: usize>(
+    simd: S,
+    rsqrt: impl InvSqrt<S>,
+    a: &mut Arrays<'_>,
+    i0: usize,
+    aligned: bool,
+    p0: usize,
+    lanes: usize,
+) {
+    let n = a.x.len();
+    for r in 0..R {
+        for q in r + 1..R {
+            a.pair(i0 + r, i0 + q);
+        }
+    }
+    let ks = i0 + R;
+    if ks >= n {
+        return;
+    }
+    let mut rows = BlockRows::<S, R>::new(simd, a, i0);
+    let head = if aligned {
+        ((lanes - (p0 + ks) % lanes) % lanes).min(n - ks)
+    } else {
+        0
+    };
+    if head > 0 {
+        rows.partial(simd, rsqrt, ks, head, a);
+    }
+    let body = ks + head;
+    let nv = {
+        let (xh, _) = S::as_simd_f64s(&a.x[body..]);
+        let (zh, _) = S::as_simd_f64s(&a.z[body..]);
+        let (gh, _) = S::as_simd_f64s(&a.gamma[body..]);
+        let (ch, _) = S::as_simd_f64s(&a.core2[body..]);
+        let (uxh, _) = S::as_mut_simd_f64s(&mut a.ux[body..]);
+        let (uzh, _) = S::as_mut_simd_f64s(&mut a.uz[body..]);
+        for k in 0..xh.len() {
+            let (mut u, mut w) = (uxh[k], uzh[k]);
+            rows.column(
+                simd,
+                rsqrt,
+                [xh[k], zh[k], gh[k], ch[k]],
+                &mut u,
+                &mut w,
+                None,
+            );
+            uxh[k] = u;
+            uzh[k] = w;
+        }
+        xh.len()
+    };
+    let tail = body + nv * lanes;
+    if tail < n {
+        rows.partial(simd, rsqrt, tail, n - tail, a);
+    }
+    for r in 0..R {
+        a.ux[i0 + r] += simd.reduce_sum_f64s(rows.acc_x[r]);
+        a.uz[i0 + r] -= simd.reduce_sum_f64s(rows.acc_z[r]);
+    }
+}
+
+/// The R row vortices of a block, broadcast, and their velocity sums.
+struct BlockRows<S: Simd, const R: usize> {
+    xi: [S::f64s; R],
+    zi: [S::f64s; R],
+    gi: [S::f64s; R],
+    hci: [S::f64s; R],
+    acc_x: [S::f64s; R],
+    acc_z: [S::f64s; R],
+}
+
+impl<S: Simd, const R: usize> BlockRows<S, R> {
+    #[inline(always)]
+    fn new(simd: S, a: &Arrays<'_>, i0: usize) -> Self {
+        Self {
+            xi: core::array::from_fn(|r| simd.splat_f64s(a.x[i0 + r])),
+            zi: core::array::from_fn(|r| simd.splat_f64s(a.z[i0 + r])),
+            gi: core::array::from_fn(|r| simd.splat_f64s(a.gamma[i0 + r])),
+            hci: core::array::from_fn(|r| simd.splat_f64s(0.5 * a.core2[i0 + r])),
+            acc_x: [simd.splat_f64s(0.0); R],
+            acc_z: [simd.splat_f64s(0.0); R],
+        }
+    }
+
+    /// One column vector `[x, z, Γ, r_c²]` against the R rows; `mask`
+    /// zeroes lanes outside the column range (a partial vector is
+    /// zero-filled, and a zero-filled lane may sit on top of a row vortex
+    /// with no core, giving 1/√0).
+    #[inline(always)]
+    fn column(
+        &mut self,
+        simd: S,
+        rsqrt: impl InvSqrt<S>,
+        [xk, zk, gk, ck]: [S::f64s; 4],
+        uxk: &mut S::f64s,
+        uzk: &mut S::f64s,
+        mask: Option<S::m64s>,
+    ) {
+        let hck = simd.mul_f64s(ck, simd.splat_f64s(0.5));
+        for r in 0..R {
+            let dx = simd.sub_f64s(xk, self.xi[r]);
+            let dz = simd.sub_f64s(zk, self.zi[r]);
+            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
+            let s = simd.add_f64s(hck, self.hci[r]);
+            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(s, s));
+            let mut inv = rsqrt.inv_sqrt(q);
+            if let Some(m) = mask {
+                inv = simd.select_f64s(m, inv, simd.splat_f64s(0.0));
+            }
+            let tx = simd.mul_f64s(dz, inv);
+            let tz = simd.mul_f64s(dx, inv);
+            // Velocity at k from i: Γ_i (−dz, dx)/√q; at i from k: Γ_k (dz, −dx)/√q.
+            *uxk = simd.negate_mul_add_e_f64s(self.gi[r], tx, *uxk);
+            *uzk = simd.mul_add_e_f64s(self.gi[r], tz, *uzk);
+            self.acc_x[r] = simd.mul_add_e_f64s(gk, tx, self.acc_x[r]);
+            // Accumulates +Γ_k dx/√q; the block subtracts it.
+            self.acc_z[r] = simd.mul_add_e_f64s(gk, tz, self.acc_z[r]);
+        }
+    }
+
+    /// A partial column vector `lo..lo + len` (`len` < lanes), masked.
+    #[inline(always)]
+    fn partial(
+        &mut self,
+        simd: S,
+        rsqrt: impl InvSqrt<S>,
+        lo: usize,
+        len: usize,
+        a: &mut Arrays<'_>,
+    ) {
+        let hi = lo + len;
+        let mut uxk = simd.partial_load_f64s(&a.ux[lo..hi]);
+        let mut uzk = simd.partial_load_f64s(&a.uz[lo..hi]);
+        self.column(
+            simd,
+            rsqrt,
+            [
+                simd.partial_load_f64s(&a.x[lo..hi]),
+                simd.partial_load_f64s(&a.z[lo..hi]),
+                simd.partial_load_f64s(&a.gamma[lo..hi]),
+                simd.partial_load_f64s(&a.core2[lo..hi]),
+            ],
+            &mut uxk,
+            &mut uzk,
+            Some(simd.mask_between_m64s(0, len as u64).mask()),
+        );
+        simd.partial_store_f64s(&mut a.ux[lo..hi], uxk);
+        simd.partial_store_f64s(&mut a.uz[lo..hi], uzk);
     }
 }
 
@@ -386,7 +554,7 @@ impl Kernel for AtPoint<'_> {
     type Output = (f64, f64);
 
     #[inline(always)]
-    fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) -> (f64, f64) {
+    fn run<S: Simd>(self, simd: S, rsqrt: impl InvSqrt<S>) -> (f64, f64) {
         let Self {
             px,
             pz,
@@ -409,20 +577,26 @@ impl Kernel for AtPoint<'_> {
             let dz = simd.sub_f64s(vpz, zh[k]);
             let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
             let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(ch[k], ch[k]));
-            let ginv = simd.mul_f64s(gh[k], rsqrt(q));
+            let ginv = simd.mul_f64s(gh[k], rsqrt.inv_sqrt(q));
             ax = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, ax);
             az = simd.mul_add_e_f64s(dx, ginv, az);
         }
-        let mut sx = simd.reduce_sum_f64s(ax);
-        let mut sz = simd.reduce_sum_f64s(az);
-        for k in 0..xt.len() {
-            let dx = px - xt[k];
-            let dz = pz - zt[k];
-            let r2 = dx * dx + dz * dz;
-            let ginv = gt[k] / (r2 * r2 + ct[k] * ct[k]).sqrt();
-            sx -= dz * ginv;
-            sz += dx * ginv;
+        if !xt.is_empty() {
+            // Zero-filled lanes have Γ = 0 but may sit on the point with no
+            // core (1/√0), so they are masked out.
+            let m = simd.mask_between_m64s(0, xt.len() as u64).mask();
+            let dx = simd.sub_f64s(vpx, simd.partial_load_f64s(xt));
+            let dz = simd.sub_f64s(vpz, simd.partial_load_f64s(zt));
+            let c = simd.partial_load_f64s(ct);
+            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
+            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(c, c));
+            let inv = simd.select_f64s(m, rsqrt.inv_sqrt(q), simd.splat_f64s(0.0));
+            let ginv = simd.mul_f64s(simd.partial_load_f64s(gt), inv);
+            ax = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, ax);
+            az = simd.mul_add_e_f64s(dx, ginv, az);
         }
+        let sx = simd.reduce_sum_f64s(ax);
+        let sz = simd.reduce_sum_f64s(az);
         (sx, sz)
     }
 }
@@ -487,7 +661,7 @@ impl Kernel for OnWake<'_> {
     type Output = ();
 
     #[inline(always)]
-    fn run<S: Simd>(self, simd: S, rsqrt: impl Fn(S::f64s) -> S::f64s) {
+    fn run<S: Simd>(self, simd: S, rsqrt: impl InvSqrt<S>) {
         let Self {
             px,
             pz,
@@ -512,17 +686,25 @@ impl Kernel for OnWake<'_> {
             let dz = simd.sub_f64s(zh[k], vpz);
             let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
             let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(ch[k], ch[k]));
-            let ginv = simd.mul_f64s(vg, rsqrt(q));
+            let ginv = simd.mul_f64s(vg, rsqrt.inv_sqrt(q));
             uxh[k] = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, uxh[k]);
             uzh[k] = simd.mul_add_e_f64s(dx, ginv, uzh[k]);
         }
-        for k in 0..xt.len() {
-            let dx = xt[k] - px;
-            let dz = zt[k] - pz;
-            let r2 = dx * dx + dz * dz;
-            let ginv = gamma / (r2 * r2 + ct[k] * ct[k]).sqrt();
-            uxt[k] -= dz * ginv;
-            uzt[k] += dx * ginv;
+        if !xt.is_empty() {
+            let m = simd.mask_between_m64s(0, xt.len() as u64).mask();
+            let dx = simd.sub_f64s(simd.partial_load_f64s(xt), vpx);
+            let dz = simd.sub_f64s(simd.partial_load_f64s(zt), vpz);
+            let c = simd.partial_load_f64s(ct);
+            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
+            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(c, c));
+            let ginv = simd.mul_f64s(
+                vg,
+                simd.select_f64s(m, rsqrt.inv_sqrt(q), simd.splat_f64s(0.0)),
+            );
+            let ux = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, simd.partial_load_f64s(uxt));
+            let uz = simd.mul_add_e_f64s(dx, ginv, simd.partial_load_f64s(uzt));
+            simd.partial_store_f64s(uxt, ux);
+            simd.partial_store_f64s(uzt, uz);
         }
     }
 }
@@ -545,7 +727,7 @@ impl Kernel for FmaProbe {
     type Output = (f64, u64);
 
     #[inline(always)]
-    fn run<S: Simd>(self, simd: S, _rsqrt: impl Fn(S::f64s) -> S::f64s) -> (f64, u64) {
+    fn run<S: Simd>(self, simd: S, _rsqrt: impl InvSqrt<S>) -> (f64, u64) {
         let lanes = core::mem::size_of::<S::f64s>() / core::mem::size_of::<f64>();
         let a = simd.splat_f64s(0.999_999_9);
         let b = simd.splat_f64s(1e-7);
@@ -649,6 +831,38 @@ mod tests {
     }
 
     #[test]
+    fn zero_filled_lanes_on_top_of_a_coreless_vortex_stay_finite() {
+        // Partial vectors are zero-filled; a vortex (or point) at the origin
+        // with no core would see 1/√0 in those lanes unless they are masked.
+        for n in [2usize, 3, 5, 9, 12, 13] {
+            let x: Vec<f64> = (0..n).map(|i| i as f64 * 0.3).collect();
+            let z: Vec<f64> = (0..n).map(|i| 0.1 * i as f64).collect();
+            let g: Vec<f64> = (0..n).map(|i| 0.05 + 0.01 * i as f64).collect();
+            let c2 = vec![0.0; n];
+            let mut ux = vec![0.0; n];
+            let mut uz = vec![0.0; n];
+            wake_self_induction(&x, &z, &g, &c2, &mut ux, &mut uz);
+            let (ex, ez) = naive(&x, &z, &g, &c2);
+            for k in 0..n {
+                assert!(
+                    (ux[k] - ex[k]).abs() < 1e-12 * (1.0 + ex[k].abs()),
+                    "n = {n}"
+                );
+                assert!(
+                    (uz[k] - ez[k]).abs() < 1e-12 * (1.0 + ez[k].abs()),
+                    "n = {n}"
+                );
+            }
+            let (u, w) = wake_at_point(0.0, 0.0, &x[1..], &z[1..], &g[1..], &c2[1..]);
+            assert!(u.is_finite() && w.is_finite());
+            let mut vx = vec![0.0; n - 1];
+            let mut vz = vec![0.0; n - 1];
+            point_vortex_on_wake(0.0, 0.0, 1.0, &x[1..], &z[1..], &c2[1..], &mut vx, &mut vz);
+            assert!(vx.iter().chain(&vz).all(|v| v.is_finite()));
+        }
+    }
+
+    #[test]
     fn point_kernels_match_the_formula() {
         let n = 21;
         let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64 * 0.1).collect();
@@ -666,7 +880,10 @@ mod tests {
             eu -= dz * f;
             ew += dx * f;
         }
-        assert!((u - eu).abs() < 1e-14 && (w - ew).abs() < 1e-14);
+        // The SIMD 1/√q is accurate to 6e-13 relative (see `dispatch`).
+        assert!(
+            (u - eu).abs() < 1e-12 * (1.0 + eu.abs()) && (w - ew).abs() < 1e-12 * (1.0 + ew.abs())
+        );
         let mut ux = vec![0.0; n];
         let mut uz = vec![0.0; n];
         point_vortex_on_wake(0.3, -0.2, 0.7, &x, &z, &c2, &mut ux, &mut uz);
@@ -675,7 +892,8 @@ mod tests {
             let dz = z[k] + 0.2;
             let r2 = dx * dx + dz * dz;
             let f = 0.7 / (TAU * (r2 * r2 + c2[k] * c2[k]).sqrt());
-            assert!((ux[k] + dz * f).abs() < 1e-14 && (uz[k] - dx * f).abs() < 1e-14);
+            assert!((ux[k] + dz * f).abs() < 1e-12 * (dz * f).abs().max(1e-300));
+            assert!((uz[k] - dx * f).abs() < 1e-12 * (dx * f).abs().max(1e-300));
         }
     }
 }
