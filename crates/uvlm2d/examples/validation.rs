@@ -86,11 +86,30 @@ fn wagner_table() {
     println!();
 }
 
+/// Time resolution and wake of one Theodorsen run.
+#[derive(Clone, Copy)]
+struct Resolution {
+    time_divisor: usize,
+    te: TeVortexPlacement,
+    /// Free wake for k ≥ 0.3 (the test's choice) or always frozen.
+    always_frozen: bool,
+}
+
+const PAPER_TEST: Resolution = Resolution {
+    time_divisor: 1,
+    te: TeVortexPlacement::QuarterPanel,
+    always_frozen: false,
+};
+
 fn theodorsen_row(k: f64, plunge: f64, pitch: f64, n: usize) -> (f64, f64) {
+    theodorsen_run(k, plunge, pitch, n, PAPER_TEST)
+}
+
+fn theodorsen_run(k: f64, plunge: f64, pitch: f64, n: usize, res: Resolution) -> (f64, f64) {
     let kin = HarmonicPlungePitch::with_reduced_frequency(k)
         .plunge(plunge)
         .pitch(pitch, 0.0);
-    let model = if k < 0.3 {
+    let model = if k < 0.3 || res.always_frozen {
         WakeModel::Frozen
     } else {
         WakeModel::Free
@@ -98,7 +117,8 @@ fn theodorsen_row(k: f64, plunge: f64, pitch: f64, n: usize) -> (f64, f64) {
     let cycles = if k < 0.3 { 4.0 } else { 6.0 };
     let cfg = SolverConfig::default()
         .with_panels(n)
-        .with_time_divisor(1)
+        .with_time_divisor(res.time_divisor)
+        .with_te_vortex(res.te)
         .with_cycles(cycles)
         .with_les_factor(0.0)
         .with_wake_model(model)
@@ -158,6 +178,45 @@ fn theodorsen_table() {
         );
     }
     println!();
+}
+
+fn theodorsen_time_step_table() {
+    println!(
+        "### Theodorsen against the time-step divisor (plunge H = 0.01, frozen wake, no LES)\n"
+    );
+    println!("Lift first harmonic, amplitude error % / phase error °.\n");
+    println!(
+        "| N | N_t | k = 0.5, QuarterPanel (paper) | k = 1, QuarterPanel | k = 0.5, QuarterStep | k = 1, QuarterStep |"
+    );
+    println!("|---|---|---|---|---|---|");
+    for (n, nt) in [
+        (20, 1),
+        (40, 1),
+        (80, 1),
+        (20, 2),
+        (40, 2),
+        (80, 2),
+        (20, 4),
+        (40, 4),
+    ] {
+        let mut row = format!("| {n} | {nt} |");
+        for te in [
+            TeVortexPlacement::QuarterPanel,
+            TeVortexPlacement::QuarterStep,
+        ] {
+            let res = Resolution {
+                time_divisor: nt,
+                te,
+                always_frozen: true,
+            };
+            for k in [0.5, 1.0] {
+                let (a, p) = theodorsen_run(k, 0.01, 0.0, n, res);
+                let _ = write!(row, " {a:+.2} / {p:+.2} |");
+            }
+        }
+        println!("{row}");
+    }
+    println!("\n(With N_t = 1 both placements coincide.)\n");
 }
 
 fn hover_tables() {
@@ -380,6 +439,7 @@ fn main() {
     }
     wagner_table();
     theodorsen_table();
+    theodorsen_time_step_table();
     hover_tables();
     plot();
     if has("--grid") {
