@@ -154,3 +154,48 @@ fn combined_plunge_and_pitch() {
         ),
     );
 }
+
+/// Relative amplitude error of the lift first harmonic.
+fn amp_error((uvlm, exact): (C, C)) -> f64 {
+    (uvlm.abs() - exact.abs()) / exact.abs()
+}
+
+#[test]
+fn finer_time_steps_need_the_quarter_step_vortex_and_converge_with_n() {
+    // Finding pinned (validation.md, "Theodorsen at the paper's N_t = 2"):
+    // at fixed N, the paper's N_t = 2 with the TE vortex d/4 behind the TE
+    // over-predicts the high-k lift (+11.4 % at N = 20, k = 1) against
+    // +5.5 % at N_t = 1; `QuarterStep` roughly halves the excess, and at a
+    // fixed N_t the error falls as N grows. Frozen wake, H = 0.01.
+    use uvlm2d::TeVortexPlacement::QuarterStep;
+    let run = |n, nt, te| {
+        amp_error(compare_with(
+            1.0,
+            0.01,
+            0.0,
+            0.0,
+            WakeModel::Frozen,
+            6.0,
+            n,
+            nt,
+            te,
+        ))
+    };
+    let nt1 = run(20, 1, QuarterPanel);
+    let panel = run(20, 2, QuarterPanel);
+    let step = run(20, 2, QuarterStep);
+    let step_fine = run(40, 2, QuarterStep);
+    eprintln!(
+        "k = 1, N = 20: N_t = 1 {nt1:+.4}, N_t = 2 d/4 {panel:+.4}, N_t = 2 QuarterStep {step:+.4}; N = 40 QuarterStep {step_fine:+.4}"
+    );
+    assert!(nt1 > 0.0 && nt1 < 0.06);
+    assert!(
+        panel > 1.7 * nt1,
+        "N_t = 2 with the d/4 offset should over-predict most"
+    );
+    assert!(step < 0.6 * panel && step > nt1);
+    assert!(
+        step_fine < 0.7 * step,
+        "error must fall with N at fixed N_t"
+    );
+}
