@@ -26,8 +26,10 @@ pub enum WakeModel {
 pub enum TeVortexPlacement {
     /// A quarter panel, d/4, behind the TE (the paper's rule). Consistent with
     /// the lumped-vortex rule when the TE travels one panel per step
-    /// (N_t = 1); for N_t > 1 it delays the wake slightly (see the
-    /// conventions notes and the Wagner validation).
+    /// (N_t = 1); for N_t > 1 it delays the wake: the Wagner lift runs a few
+    /// per cent high early on, and high-frequency (added-mass-dominated) loads
+    /// are over-predicted — Theodorsen's k = 1 plunge at N = 20 by 11 % at
+    /// N_t = 2 against 5.5 % at N_t = 1 (docs/validation.md).
     #[default]
     QuarterPanel,
     /// A quarter of the distance the pitch axis travels per step at the

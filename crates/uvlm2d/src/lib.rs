@@ -58,8 +58,12 @@
 //! the core model; the LEV is modelled by suction analogy only (no leading-edge
 //! shedding); the force is evaluated at the step's instant with a backward
 //! difference for dΓ/dt, so the first step of an impulsive start carries the
-//! added-mass impulse. See `docs/conventions.md` for every sign
-//! convention.
+//! added-mass impulse. The lumped-vortex plate is matched to a wake step of
+//! about one panel: at the paper's N_t = 2 high-frequency loads are
+//! over-predicted (Theodorsen k = 1: +11 % at N = 20, against +5.5 % at
+//! N_t = 1), and refining N_t alone does not cure it — refine N, or use
+//! N_t = 1 or [`TeVortexPlacement::QuarterStep`]. See `docs/conventions.md`
+//! for every sign convention.
 
 pub mod config;
 pub mod error;
