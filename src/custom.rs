@@ -21,13 +21,15 @@
 use std::collections::BTreeSet;
 use std::path::Path;
 
-use linkage_fem::{Element, LengthOverride, Mechanism, ModelError, NodeId, SimOptions, simulate};
+use linkage_fem::{
+    AngleOverride, Element, LengthOverride, Mechanism, ModelError, NodeId, SimOptions, simulate,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::baseline::{BOX_MARGIN, GRASHOF_OFFSET};
 use crate::error::FlapError;
 use crate::space::{DesignSpace, Perturbed};
-use crate::topology::geometry::bounding_rectangle;
+use crate::topology::geometry::{bounding_rectangle, included_angle_band};
 use crate::topology::{AssemblyFailure, P2};
 
 /// The file format.
@@ -60,6 +62,8 @@ pub struct CustomTopology {
     design_idx: Vec<usize>,
     rigid: Vec<(usize, usize)>,
     slots: Vec<(usize, usize)>,
+    /// Included angles held by angle springs, (vertex, a, b).
+    angles: Vec<(usize, usize, usize)>,
     grounds: Vec<usize>,
     crank_pivot: usize,
     grashof_idx: Option<[usize; 4]>,
@@ -148,6 +152,7 @@ impl CustomTopology {
         }
         let mut rigid = Vec::new();
         let mut slots = Vec::new();
+        let mut angles = Vec::new();
         let mut grounds = Vec::new();
         let ix = |id: NodeId| idx(id).unwrap_or(0);
         rigid.push((ix(m.input.ground), ix(m.input.node)));
@@ -157,6 +162,7 @@ impl CustomTopology {
                 Element::Ternary { vertex, a, b } => {
                     rigid.push((ix(vertex), ix(a)));
                     rigid.push((ix(vertex), ix(b)));
+                    angles.push((ix(vertex), ix(a), ix(b)));
                 }
                 Element::TernaryTruss { a, b, c } => {
                     rigid.push((ix(a), ix(b)));
@@ -172,6 +178,7 @@ impl CustomTopology {
                 } => {
                     slots.push((ix(vertex), ix(slider)));
                     rigid.push((ix(vertex), ix(other)));
+                    angles.push((ix(vertex), ix(slider), ix(other)));
                 }
                 _ => {}
             }
@@ -199,6 +206,7 @@ impl CustomTopology {
             design_idx,
             rigid,
             slots,
+            angles,
             grounds,
             grashof_idx,
         };
@@ -252,6 +260,17 @@ impl CustomTopology {
             }
         }
         v
+    }
+
+    /// Included angle ∠(a, v, b) in [0, π].
+    fn included_angle(p: &[P2], v: usize, a: usize, b: usize) -> f64 {
+        let (u, w) = (
+            [p[a][0] - p[v][0], p[a][1] - p[v][1]],
+            [p[b][0] - p[v][0], p[b][1] - p[v][1]],
+        );
+        (u[0] * w[1] - u[1] * w[0])
+            .abs()
+            .atan2(u[0] * w[0] + u[1] * w[1])
     }
 
     fn moving_grounds(&self) -> impl Iterator<Item = usize> + '_ {
@@ -319,6 +338,12 @@ impl DesignSpace for CustomTopology {
             n.push(format!("x{}", self.ids[g]));
             n.push(format!("y{}", self.ids[g]));
         }
+        for &(v, a, b) in &self.angles {
+            n.push(format!(
+                "ang{}-{}-{}",
+                self.ids[a], self.ids[v], self.ids[b]
+            ));
+        }
         n
     }
     fn tolerance_vector(&self, layout: &[P2]) -> Vec<f64> {
@@ -330,10 +355,22 @@ impl DesignSpace for CustomTopology {
         for g in self.moving_grounds() {
             v.extend(layout[g]);
         }
+        for &(c, a, b) in &self.angles {
+            v.push(Self::included_angle(layout, c, a, b));
+        }
         v
     }
+    /// `t` on every length and coordinate; on an included angle the change
+    /// that moves the third side of its triangle by `t` (REFERENCE §4, as
+    /// for the built-in topologies).
     fn tolerance_half_widths(&self, layout: &[P2], t: f64) -> Vec<f64> {
-        vec![t; self.tolerance_vector(layout).len()]
+        let mut w = vec![t; self.tolerance_vector(layout).len() - self.angles.len()];
+        for &(c, a, b) in &self.angles {
+            let ang = Self::included_angle(layout, c, a, b);
+            let (la, lb) = (Self::dist(layout, c, a), Self::dist(layout, c, b));
+            w.push(included_angle_band(t, la, lb, ang));
+        }
+        w
     }
     fn perturbed(&self, v: &[f64], nominal: &[P2]) -> Result<Perturbed, AssemblyFailure> {
         if v.len() != self.tolerance_vector(nominal).len() || v.iter().any(|x| !x.is_finite()) {
@@ -341,8 +378,10 @@ impl DesignSpace for CustomTopology {
         }
         let mut layout = nominal.to_vec();
         let nr = self.rigid.len();
+        let mut na = nr;
         for (k, g) in self.moving_grounds().enumerate() {
             layout[g] = [v[nr + 2 * k], v[nr + 2 * k + 1]];
+            na = nr + 2 * k + 2;
         }
         let mut m = self
             .mechanism(&layout)
@@ -355,6 +394,17 @@ impl DesignSpace for CustomTopology {
                 a: self.ids[i],
                 b: self.ids[j],
                 length: l,
+            })
+            .collect();
+        m.angle_overrides = self
+            .angles
+            .iter()
+            .zip(&v[na..])
+            .map(|(&(c, a, b), &angle)| AngleOverride {
+                vertex: self.ids[c],
+                a: self.ids[a],
+                b: self.ids[b],
+                angle,
             })
             .collect();
         let rest = |i: usize, j: usize| {

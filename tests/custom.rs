@@ -91,3 +91,61 @@ fn the_example_file_runs_the_quick_workflow() {
     assert!(!r.pareto.is_empty());
     let _ = std::fs::remove_dir_all(dir.path());
 }
+
+#[test]
+fn ternary_included_angles_are_toleranced_and_applied() {
+    use linkage_fem::{SimOptions, simulate};
+    let t = CustomTopology::from_toml(SIX_BAR).unwrap();
+    let p = t.nominal_layout();
+    let names = t.tolerance_names(&p);
+    let v = t.tolerance_vector(&p);
+    let k = names
+        .iter()
+        .position(|n| n == "ang3-4-5")
+        .expect("ternary angle entry");
+    assert_eq!(k, names.len() - 1);
+    // Independent geometry: nodes are stored in file order 1..7.
+    let d = |i: usize, j: usize| (p[i - 1][0] - p[j - 1][0]).hypot(p[i - 1][1] - p[j - 1][1]);
+    let (l34, l45, l35) = (d(3, 4), d(4, 5), d(3, 5));
+    let beta = ((l34 * l34 + l45 * l45 - l35 * l35) / (2.0 * l34 * l45)).acos();
+    assert!((v[k] - beta).abs() < 1e-12, "{} vs {beta}", v[k]);
+    // REFERENCE §4: the angle band moves the third side 3–5 by t.
+    let tol = 0.05;
+    let w = t.tolerance_half_widths(&p, tol);
+    assert!((w[k] - tol * l35 / (l34 * l45 * beta.sin())).abs() < 1e-12);
+    assert!(w[..k].iter().all(|&x| x == tol));
+
+    let opts = SimOptions::default();
+    let nominal = simulate(&t.perturbed(&v, &p).unwrap().mechanism, &opts).unwrap();
+    let plain = simulate(&t.mechanism(&p).unwrap(), &opts).unwrap();
+    assert!(
+        nominal
+            .output_angle
+            .iter()
+            .zip(&plain.output_angle)
+            .all(|(a, b)| (a - b).abs() < 1e-9),
+        "the nominal tolerance vector must reproduce the design"
+    );
+    let mut v2 = v.clone();
+    v2[k] += 0.02;
+    let c = simulate(&t.perturbed(&v2, &p).unwrap().mechanism, &opts).unwrap();
+    assert!(c.outcome.is_ok(), "{:?}", c.outcome);
+    let q = |id: u32| c.node_position(id, 0).unwrap();
+    let (a, o, b) = (q(3), q(4), q(5));
+    let (u, z) = ([a[0] - o[0], a[1] - o[1]], [b[0] - o[0], b[1] - o[1]]);
+    let got = (u[0] * z[1] - u[1] * z[0])
+        .abs()
+        .atan2(u[0] * z[0] + u[1] * z[1]);
+    assert!(
+        (got - (beta + 0.02)).abs() < 1e-9,
+        "{got} vs {}",
+        beta + 0.02
+    );
+    let shift = c
+        .output_angle
+        .iter()
+        .zip(&plain.output_angle)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(shift > 1e-4, "{shift}");
+}

@@ -39,6 +39,18 @@ pub(crate) fn rotate(a: P2, ang: f64) -> P2 {
 }
 
 /// Signed angle from `u` to `v` in (−π, π].
+/// Tolerance half-width of the included angle between arms `la` and `lb`
+/// (REFERENCE §4): the angle change that moves the third side of the
+/// triangle by `t`, Δ∠ = t·l_ab/(la·lb·|sin ∠|). A degenerate (straight)
+/// ternary link would make the rule blow up; |sin| is floored at 1e-3 so the
+/// band stays finite (documented in conventions.md).
+pub(crate) fn included_angle_band(t: f64, la: f64, lb: f64, angle: f64) -> f64 {
+    let lab = (la * la + lb * lb - 2.0 * la * lb * angle.cos())
+        .max(0.0)
+        .sqrt();
+    t * lab / (la * lb * angle.sin().abs().max(1e-3))
+}
+
 pub(crate) fn signed_angle(u: P2, v: P2) -> f64 {
     cross(u, v).atan2(u[0] * v[0] + u[1] * v[1])
 }

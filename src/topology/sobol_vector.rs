@@ -4,7 +4,8 @@
 
 use super::Topology;
 use super::geometry::{
-    P2, circle_circle, circle_vertical, dist, norm, rotate, scale, side, signed_angle, sub,
+    P2, circle_circle, circle_vertical, dist, included_angle_band, norm, rotate, scale, side,
+    signed_angle, sub,
 };
 
 /// Why a perturbed linkage cannot be put together.
@@ -86,11 +87,9 @@ impl Topology {
     pub fn tolerance_half_widths(self, nodes: &[P2], t: f64) -> Vec<f64> {
         let v = self.tolerance_vector(nodes);
         let n = |i: usize| nodes[i - 1];
-        let (l34, l45, l35) = (dist(n(3), n(4)), dist(n(4), n(5)), dist(n(3), n(5)));
+        let (l34, l45) = (dist(n(3), n(4)), dist(n(4), n(5)));
         let ang = *v.last().unwrap_or(&0.0);
-        // A degenerate (straight) ternary link would make the rule blow up; the
-        // floor on |sin| keeps the band finite and is documented as such.
-        let d_ang = t * l35 / (l34 * l45 * ang.sin().abs().max(1e-3));
+        let d_ang = included_angle_band(t, l34, l45, ang);
         let mut w = vec![t; v.len()];
         if let Some(last) = w.last_mut() {
             *last = d_ang;

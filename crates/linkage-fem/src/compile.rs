@@ -283,6 +283,28 @@ impl Compiled {
                 return Err(ModelError::BadLength(o.a, o.b));
             }
         }
+        // Included-angle overrides: the magnitude is given, the link keeps
+        // the orientation (sign of β₀) of its initial coordinates.
+        for o in &m.angle_overrides {
+            let bad = ModelError::BadAngle(o.vertex, o.a, o.b);
+            let (v, i, j) = (idx(o.vertex)?, idx(o.a)?, idx(o.b)?);
+            if !(o.angle.is_finite() && o.angle > 0.0 && o.angle < std::f64::consts::PI) {
+                return Err(bad);
+            }
+            let spring = angles
+                .iter_mut()
+                .find(|s| s.v == v && ((s.a, s.b) == (i, j) || (s.a, s.b) == (j, i)))
+                .ok_or(bad)?;
+            let beta0 = if spring.beta0 < 0.0 {
+                -o.angle
+            } else {
+                o.angle
+            };
+            if (beta0 - spring.beta0).abs() > 0.0 {
+                needs_assembly = true;
+            }
+            spring.beta0 = beta0;
+        }
         // Connectivity to the ground.
         for i in 0..n {
             if !used[i] || find(&mut uf, i) != find(&mut uf, n) {

@@ -34,6 +34,10 @@ pub enum ModelError {
     /// A link (or link override) has zero, negative or non-finite length.
     #[error("link {0}-{1} has zero, negative or non-finite length")]
     BadLength(NodeId, NodeId),
+    /// An angle override names no ternary angle of the mechanism, or its
+    /// angle is not in (0, π) (vertex, a, b).
+    #[error("angle override {1}-{0}-{2} names no ternary angle or is outside (0, π)")]
+    BadAngle(NodeId, NodeId, NodeId),
     /// A link names the same node twice.
     #[error("link repeats node {0}")]
     RepeatedNode(NodeId),

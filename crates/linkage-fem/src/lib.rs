@@ -53,7 +53,8 @@ pub use criteria::{
 pub use cycle::{Cycle, Derivatives, Outcome, Reversal, SingularReason};
 pub use error::ModelError;
 pub use model::{
-    Element, Guide, Input, LengthOverride, Mechanism, MechanismBuilder, Node, NodeId, Output,
+    AngleOverride, Element, Guide, Input, LengthOverride, Mechanism, MechanismBuilder, Node,
+    NodeId, Output,
 };
 pub use options::{CrankDirection, SimOptions, Stiffness};
 pub use sim::{Simulator, simulate};

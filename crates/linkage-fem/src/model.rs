@@ -149,6 +149,24 @@ pub struct LengthOverride {
     pub length: f64,
 }
 
+/// Explicit rest value of the included angle of a ternary link (either form
+/// held by an angle spring: `Ternary` or `SliderOnTernary`), replacing the one
+/// implied by the initial coordinates. The angle is ∠(a, vertex, b) in
+/// (0, π), unsigned; the link keeps its orientation. Used for tolerance
+/// studies; the mechanism is then re-assembled before the cycle starts.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AngleOverride {
+    /// Vertex of the ternary link (where the angle is measured).
+    pub vertex: NodeId,
+    /// One arm end (for `SliderOnTernary`: the slider or the other node).
+    pub a: NodeId,
+    /// The other arm end.
+    pub b: NodeId,
+    /// Included angle (rad), 0 < angle < π.
+    pub angle: f64,
+}
+
 /// A one-DOF planar linkage.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -164,6 +182,9 @@ pub struct Mechanism {
     /// Optional rest-length overrides.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub length_overrides: Vec<LengthOverride>,
+    /// Optional included-angle overrides of ternary links.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub angle_overrides: Vec<AngleOverride>,
 }
 
 impl Mechanism {
@@ -261,6 +282,7 @@ pub struct MechanismBuilder {
     input: Option<Input>,
     output: Option<Output>,
     overrides: Vec<LengthOverride>,
+    angle_overrides: Vec<AngleOverride>,
 }
 
 impl MechanismBuilder {
@@ -326,6 +348,18 @@ impl MechanismBuilder {
         self.overrides.push(LengthOverride { a, b, length });
         self
     }
+
+    /// Overrides the included angle ∠(a, vertex, b) of a ternary link (see
+    /// [`AngleOverride`]).
+    pub fn included_angle(mut self, vertex: NodeId, a: NodeId, b: NodeId, angle: f64) -> Self {
+        self.angle_overrides.push(AngleOverride {
+            vertex,
+            a,
+            b,
+            angle,
+        });
+        self
+    }
     /// Adds any element.
     pub fn element(mut self, e: Element) -> Self {
         self.elements.push(e);
@@ -346,6 +380,7 @@ impl MechanismBuilder {
             input,
             output,
             length_overrides: self.overrides,
+            angle_overrides: self.angle_overrides,
         };
         m.validate()?;
         Ok(m)

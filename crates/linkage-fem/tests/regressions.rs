@@ -221,3 +221,114 @@ fn starting_at_a_crank_dead_point_is_singular() {
     eprintln!("dead point: {:?}", c.outcome);
     assert!(matches!(c.outcome, Outcome::Singular { at_step, .. } if at_step <= 1));
 }
+
+/// Watt six-bar with a ternary rocker 3-4-5 (vertex 4) driving the dyad
+/// 5-6-7, built from node data so callers can add overrides through `extra`;
+/// returns the mechanism and what the oracle needs.
+fn watt_with_ternary(
+    beta: f64,
+    extra: impl FnOnce(linkage_fem::MechanismBuilder) -> linkage_fem::MechanismBuilder,
+) -> (Mechanism, [P; 4], f64) {
+    use linkage_fem::Element::{Binary, Ternary};
+    let (l23, l34, l41, l45, l56, l67) = (3.2, 2.5, 3.0, 2.0, 3.2, 2.0);
+    let p2 = [0.3f64.cos(), 0.3f64.sin()];
+    let p4 = [l41, 0.0];
+    let p3 = circles(p2, l23, p4, l34, 1.0).unwrap();
+    let u = [(p3[0] - p4[0]) / l34, (p3[1] - p4[1]) / l34];
+    let p5 = rot(p4, [p4[0] + l45 * u[0], p4[1] + l45 * u[1]], beta);
+    let v = rot([0.0, 0.0], u, beta + std::f64::consts::FRAC_PI_2);
+    let p7 = [p4[0] + 3.6 * v[0], p4[1] + 3.6 * v[1]];
+    let p6 = circles(p5, l56, p7, l67, 1.0).unwrap();
+    let mut b = Mechanism::builder();
+    for (id, p) in (1..).zip([[0.0, 0.0], p2, p3, p4, p5, p6, p7]) {
+        b = b.node(id, p[0], p[1]);
+    }
+    for g in [1, 4, 7] {
+        b = b.ground(g);
+    }
+    let links = [
+        Binary { a: 2, b: 3 },
+        Ternary {
+            vertex: 4,
+            a: 3,
+            b: 5,
+        },
+        Binary { a: 5, b: 6 },
+        Binary { a: 7, b: 6 },
+    ];
+    for e in links {
+        b = b.element(e);
+    }
+    let m = extra(b.crank(1, 2).output(7, 6))
+        .build()
+        .expect("valid six-bar");
+    (m, [p4, p7, [l23, l34], [l45, l56]], l67)
+}
+
+#[test]
+fn included_angle_override_reassembles_to_the_geometric_construction() {
+    // Oracle: loop closure of the four-bar for node 3, a rigid rotation by
+    // the overridden angle for node 5, circle–circle for node 6.
+    let beta = 1.9;
+    let delta = 0.06;
+    let (mut m, [p4, p7, [l23, l34], [l45, l56]], l67) = watt_with_ternary(beta, |b| b);
+    m.angle_overrides.push(linkage_fem::AngleOverride {
+        vertex: 4,
+        a: 5,
+        b: 3,
+        angle: beta + delta,
+    });
+    let c = simulate(&m, &SimOptions::default()).unwrap();
+    assert_eq!(c.outcome, Outcome::Ok);
+    let p6_0 = c.node_position(6, 0).unwrap();
+    let p5_0 = c.node_position(5, 0).unwrap();
+    let side = branch(p5_0, p7, p6_0);
+    let oracle = |th: f64| {
+        let q2 = [th.cos(), th.sin()];
+        let q3 = circles(q2, l23, p4, l34, 1.0)?;
+        let u = [(q3[0] - p4[0]) / l34, (q3[1] - p4[1]) / l34];
+        let q5 = rot(p4, [p4[0] + l45 * u[0], p4[1] + l45 * u[1]], beta + delta);
+        let q6 = circles(q5, l56, p7, l67, side)?;
+        Some((ang(p7, q6), vec![(3, q3), (5, q5), (6, q6)]))
+    };
+    let (e_phi, e_pos, e_ma) = compare(&c, oracle);
+    assert!(
+        e_phi < 1e-9 && e_pos < 1e-9 && e_ma < 1e-5,
+        "{e_phi} {e_pos} {e_ma}"
+    );
+    // The builder's `included_angle` gives the same override.
+    let (built, ..) = watt_with_ternary(beta, |b| b.included_angle(4, 5, 3, beta + delta));
+    assert_eq!(built.angle_overrides, m.angle_overrides);
+    // The override moved the output: without it the cycle differs.
+    let (plain, ..) = watt_with_ternary(beta, |b| b);
+    let c0 = simulate(&plain, &SimOptions::default()).unwrap();
+    let shift = (0..c.len())
+        .map(|k| wrap(c.output_angle[k] - c0.output_angle[k]).abs())
+        .fold(0.0, f64::max);
+    assert!(shift > 1e-3, "{shift}");
+}
+
+#[test]
+fn bad_angle_overrides_are_typed_errors() {
+    let (base, ..) = watt_with_ternary(1.9, |b| b);
+    for (vertex, a, b, angle) in [
+        (4, 3, 5, 0.0),
+        (4, 3, 5, std::f64::consts::PI),
+        (4, 3, 5, f64::NAN),
+        (4, 3, 6, 1.0),
+        (5, 3, 4, 1.0),
+    ] {
+        let mut m = base.clone();
+        m.angle_overrides.push(linkage_fem::AngleOverride {
+            vertex,
+            a,
+            b,
+            angle,
+        });
+        let e = simulate(&m, &SimOptions::default()).unwrap_err();
+        assert!(
+            matches!(e, linkage_fem::ModelError::BadAngle(..)),
+            "{vertex}-{a}-{b} {angle}: {e:?}"
+        );
+    }
+}

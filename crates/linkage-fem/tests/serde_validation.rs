@@ -292,6 +292,10 @@ fn every_validation_error_is_reachable_from_json() {
             edit(|v| v["length_overrides"] = json!([{"a":1,"b":3,"length":2.0}])),
             |e| matches!(e, ModelError::BadLength(1, 3)),
         ),
+        (
+            edit(|v| v["angle_overrides"] = json!([{"vertex":2,"a":1,"b":3,"angle":1.0}])),
+            |e| matches!(e, ModelError::BadAngle(2, 1, 3)),
+        ),
         (edit(|v| v["extra"] = json!(1)), |e| {
             matches!(e, ModelError::Parse(_))
         }),
