@@ -455,9 +455,7 @@ impl<S: Simd, const R: usize> BlockRows<S, R> {
         for r in 0..R {
             let dx = simd.sub_f64s(xk, self.xi[r]);
             let dz = simd.sub_f64s(zk, self.zi[r]);
-            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
-            let s = simd.add_f64s(hck, self.hci[r]);
-            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(s, s));
+            let q = core_distance4(simd, dx, dz, simd.add_f64s(hck, self.hci[r]));
             let mut inv = rsqrt.inv_sqrt(q);
             if let Some(m) = mask {
                 inv = simd.select_f64s(m, inv, simd.splat_f64s(0.0));
@@ -502,6 +500,14 @@ impl<S: Simd, const R: usize> BlockRows<S, R> {
         simd.partial_store_f64s(&mut a.ux[lo..hi], uxk);
         simd.partial_store_f64s(&mut a.uz[lo..hi], uzk);
     }
+}
+
+/// q = |Δr|⁴ + (r_c²)², the square of the Vatistas n = 2 denominator, for
+/// Δr = (dx, dz) and the squared core radius `core2`.
+#[inline(always)]
+fn core_distance4<S: Simd>(simd: S, dx: S::f64s, dz: S::f64s, core2: S::f64s) -> S::f64s {
+    let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
+    simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(core2, core2))
 }
 
 /// Velocity induced at the point `(px, pz)` (which has no core) by all wake
@@ -575,8 +581,7 @@ impl Kernel for AtPoint<'_> {
             // Δr = P − r_k; u = Γ (−Δz, Δx)/√(|Δr|⁴ + r_c⁴).
             let dx = simd.sub_f64s(vpx, xh[k]);
             let dz = simd.sub_f64s(vpz, zh[k]);
-            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
-            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(ch[k], ch[k]));
+            let q = core_distance4(simd, dx, dz, ch[k]);
             let ginv = simd.mul_f64s(gh[k], rsqrt.inv_sqrt(q));
             ax = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, ax);
             az = simd.mul_add_e_f64s(dx, ginv, az);
@@ -588,8 +593,7 @@ impl Kernel for AtPoint<'_> {
             let dx = simd.sub_f64s(vpx, simd.partial_load_f64s(xt));
             let dz = simd.sub_f64s(vpz, simd.partial_load_f64s(zt));
             let c = simd.partial_load_f64s(ct);
-            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
-            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(c, c));
+            let q = core_distance4(simd, dx, dz, c);
             let inv = simd.select_f64s(m, rsqrt.inv_sqrt(q), simd.splat_f64s(0.0));
             let ginv = simd.mul_f64s(simd.partial_load_f64s(gt), inv);
             ax = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, ax);
@@ -684,8 +688,7 @@ impl Kernel for OnWake<'_> {
             // Δr = r_k − P; u_k = Γ (−Δz, Δx)/√(|Δr|⁴ + r_c,k⁴).
             let dx = simd.sub_f64s(xh[k], vpx);
             let dz = simd.sub_f64s(zh[k], vpz);
-            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
-            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(ch[k], ch[k]));
+            let q = core_distance4(simd, dx, dz, ch[k]);
             let ginv = simd.mul_f64s(vg, rsqrt.inv_sqrt(q));
             uxh[k] = simd.mul_add_e_f64s(simd.neg_f64s(dz), ginv, uxh[k]);
             uzh[k] = simd.mul_add_e_f64s(dx, ginv, uzh[k]);
@@ -695,8 +698,7 @@ impl Kernel for OnWake<'_> {
             let dx = simd.sub_f64s(simd.partial_load_f64s(xt), vpx);
             let dz = simd.sub_f64s(simd.partial_load_f64s(zt), vpz);
             let c = simd.partial_load_f64s(ct);
-            let r2 = simd.mul_add_e_f64s(dx, dx, simd.mul_f64s(dz, dz));
-            let q = simd.mul_add_e_f64s(r2, r2, simd.mul_f64s(c, c));
+            let q = core_distance4(simd, dx, dz, c);
             let ginv = simd.mul_f64s(
                 vg,
                 simd.select_f64s(m, rsqrt.inv_sqrt(q), simd.splat_f64s(0.0)),

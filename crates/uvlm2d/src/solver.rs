@@ -275,23 +275,22 @@ pub fn solve<K: Kinematics + ?Sized>(kin: &K, cfg: &SolverConfig) -> Result<Solu
         let vn0 = s.u * nx + s.w * nz;
         let vt0 = s.u * ca + s.w * sa;
         let wake_sum = wake.gamma.as_slice().iter().sum::<f64>() + wake.far;
+        let wake_velocity = |px: f64, pz: f64| {
+            at_point_with(
+                arch,
+                px,
+                pz,
+                wake.x.as_slice(),
+                wake.z.as_slice(),
+                wake.gamma.as_slice(),
+                wake.core2.as_slice(),
+            )
+        };
 
         // Boundary condition at the collocation points.
         for j in 0..n {
             let (px, pz) = point(xi_c[j]);
-            let (uw, ww) = if wake.len() > 0 {
-                at_point_with(
-                    arch,
-                    px,
-                    pz,
-                    wake.x.as_slice(),
-                    wake.z.as_slice(),
-                    wake.gamma.as_slice(),
-                    wake.core2.as_slice(),
-                )
-            } else {
-                (0.0, 0.0)
-            };
+            let (uw, ww) = wake_velocity(px, pz);
             rhs[j] = vn0 + s.alpha_dot * (a - xi_c[j]) - (uw * nx + ww * nz);
             qx[j] = uw * ca + ww * sa - vt0;
         }
@@ -319,19 +318,7 @@ pub fn solve<K: Kinematics + ?Sized>(kin: &K, cfg: &SolverConfig) -> Result<Solu
         // Leading-edge suction from Kutta–Joukowski on the LE panel vortex.
         let c_les = {
             let (px, pz) = point(xi_b[0]);
-            let (uw, ww) = if wake.len() > 0 {
-                at_point_with(
-                    arch,
-                    px,
-                    pz,
-                    wake.x.as_slice(),
-                    wake.z.as_slice(),
-                    wake.gamma.as_slice(),
-                    wake.core2.as_slice(),
-                )
-            } else {
-                (0.0, 0.0)
-            };
+            let (uw, ww) = wake_velocity(px, pz);
             let bound: f64 = les_coef.iter().zip(&gam[1..]).map(|(c, g)| c * g).sum();
             let q_y = bound + uw * nx + ww * nz - (vn0 + s.alpha_dot * (a - xi_b[0]));
             2.0 * q_y * gam[0]
