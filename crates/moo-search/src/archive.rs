@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::dominance::{constrained_dominates, crowding_distance};
+use crate::dominance::{constrained_dominates, crowding_distance, same_outcome};
 use crate::problem::Point;
 
 /// Mutually non-dominated points under [`constrained_dominates`], at most
@@ -34,18 +34,10 @@ impl ParetoArchive {
         if p.is_failed() {
             return false;
         }
-        let same = |q: &Point| {
-            q.is_feasible() == p.is_feasible()
-                && if p.is_feasible() {
-                    q.objectives == p.objectives
-                } else {
-                    q.violation == p.violation
-                }
-        };
         if self
             .points
             .iter()
-            .any(|q| constrained_dominates(q, p) || same(q))
+            .any(|q| constrained_dominates(q, p) || same_outcome(q, p))
         {
             return false;
         }

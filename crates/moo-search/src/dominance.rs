@@ -35,6 +35,19 @@ pub fn constrained_dominates(a: &Point, b: &Point) -> bool {
     }
 }
 
+/// `true` when two points are indistinguishable to [`constrained_dominates`]:
+/// both feasible with equal objectives, or both infeasible with equal total
+/// violation. Archives keep only one of such points.
+#[must_use]
+pub fn same_outcome(a: &Point, b: &Point) -> bool {
+    a.is_feasible() == b.is_feasible()
+        && if a.is_feasible() {
+            a.objectives == b.objectives
+        } else {
+            a.violation == b.violation
+        }
+}
+
 /// Fast non-dominated sorting (Deb et al. 2002) for any dominance relation on
 /// `n` items: returns the fronts as index lists, best first; every index
 /// appears exactly once.

@@ -23,7 +23,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
 
-use crate::dominance::{constrained_dominates, crowding_distance};
+use crate::dominance::{constrained_dominates, crowding_distance, same_outcome};
 use crate::error::MooError;
 use crate::indicators::{hypervolume, spread};
 use crate::nsga2::Outcome;
@@ -486,18 +486,10 @@ impl ParetoSearch {
         {
             return false;
         }
-        let same = |q: &Point| {
-            q.is_feasible() == p.is_feasible()
-                && if p.is_feasible() {
-                    q.objectives == p.objectives
-                } else {
-                    q.violation == p.violation
-                }
-        };
         if self
             .iterates
             .iter()
-            .any(|it| constrained_dominates(&it.point, &p) || same(&it.point))
+            .any(|it| constrained_dominates(&it.point, &p) || same_outcome(&it.point, &p))
         {
             return false;
         }
