@@ -114,13 +114,7 @@ impl<'a> CycleSamples<'a> {
         horizontal_coeff: &'a [f64],
     ) -> Result<Self> {
         let n = time.len();
-        if n < MIN_CYCLE_SAMPLES {
-            return Err(WingPowerError::TooFewSamples {
-                name: "time",
-                needed: MIN_CYCLE_SAMPLES,
-                found: n,
-            });
-        }
+        check_count("time", n, MIN_CYCLE_SAMPLES)?;
         let series: [(&'static str, &[f64]); 5] = [
             ("time", time),
             ("sweep_rate", sweep_rate),
@@ -191,15 +185,33 @@ impl<'a> CycleSamples<'a> {
     }
 }
 
-/// Length and finiteness of one series.
-pub(crate) fn check_series(name: &'static str, values: &[f64], expected: usize) -> Result<()> {
-    if values.len() != expected {
+/// At least `needed` samples in the series `name`.
+pub(crate) fn check_count(name: &'static str, found: usize, needed: usize) -> Result<()> {
+    if found < needed {
+        return Err(WingPowerError::TooFewSamples {
+            name,
+            needed,
+            found,
+        });
+    }
+    Ok(())
+}
+
+/// A buffer or series `name` of length `found` where `expected` are needed.
+pub(crate) fn check_len(name: &'static str, found: usize, expected: usize) -> Result<()> {
+    if found != expected {
         return Err(WingPowerError::LengthMismatch {
             name,
             expected,
-            found: values.len(),
+            found,
         });
     }
+    Ok(())
+}
+
+/// Length and finiteness of one series.
+pub(crate) fn check_series(name: &'static str, values: &[f64], expected: usize) -> Result<()> {
+    check_len(name, values.len(), expected)?;
     if let Some((index, &value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
         return Err(WingPowerError::NonFinite { name, index, value });
     }

@@ -1,7 +1,9 @@
 //! Finite-difference time derivatives of sampled histories.
 
-use crate::cycle::{check_increasing, check_series};
-use crate::error::{Result, WingPowerError, positive};
+use crate::cycle::{check_count, check_increasing, check_len, check_series};
+#[cfg(doc)]
+use crate::error::WingPowerError;
+use crate::error::{Result, positive};
 
 /// Periodic second-order central difference of uniformly spaced samples of
 /// one half-open period: `out[i] = (v[i+1] - v[i-1]) / (2 step)`, indices
@@ -17,21 +19,9 @@ use crate::error::{Result, WingPowerError, positive};
 /// [`WingPowerError::NonFinite`], or [`WingPowerError::NotPositive`] for the step.
 pub fn periodic_derivative(values: &[f64], step: f64, out: &mut [f64]) -> Result<()> {
     let n = values.len();
-    if n < 3 {
-        return Err(WingPowerError::TooFewSamples {
-            name: "values",
-            needed: 3,
-            found: n,
-        });
-    }
+    check_count("values", n, 3)?;
     check_series("values", values, n)?;
-    if out.len() != n {
-        return Err(WingPowerError::LengthMismatch {
-            name: "out",
-            expected: n,
-            found: out.len(),
-        });
-    }
+    check_len("out", out.len(), n)?;
     let scale = 0.5 / positive("step", step)?;
     for (i, o) in out.iter_mut().enumerate() {
         let next = values[(i + 1) % n];
@@ -51,22 +41,10 @@ pub fn periodic_derivative(values: &[f64], step: f64, out: &mut [f64]) -> Result
 /// [`WingPowerError::NonIncreasingTime`].
 pub fn derivative(time: &[f64], values: &[f64], out: &mut [f64]) -> Result<()> {
     let n = time.len();
-    if n < 3 {
-        return Err(WingPowerError::TooFewSamples {
-            name: "time",
-            needed: 3,
-            found: n,
-        });
-    }
+    check_count("time", n, 3)?;
     check_series("time", time, n)?;
     check_series("values", values, n)?;
-    if out.len() != n {
-        return Err(WingPowerError::LengthMismatch {
-            name: "out",
-            expected: n,
-            found: out.len(),
-        });
-    }
+    check_len("out", out.len(), n)?;
     check_increasing(time)?;
     for (i, o) in out.iter_mut().enumerate() {
         *o = derivative_at(time, values, i);

@@ -40,7 +40,7 @@ use core::f64::consts::{FRAC_PI_2, PI};
 
 use serde::{Deserialize, Serialize};
 
-use crate::cycle::{check_increasing, check_series};
+use crate::cycle::{check_count, check_increasing, check_len, check_series};
 use crate::derivative::derivative_at;
 use crate::error::{Result, WingPowerError, finite_result, in_range};
 
@@ -147,13 +147,7 @@ impl<'a> PitchSweepSamples<'a> {
         pitch_rate: &'a [f64],
     ) -> Result<Self> {
         let n = time.len();
-        if n < 3 {
-            return Err(WingPowerError::TooFewSamples {
-                name: "time",
-                needed: 3,
-                found: n,
-            });
-        }
+        check_count("time", n, 3)?;
         let series: [(&'static str, &[f64]); 5] = [
             ("time", time),
             ("sweep_rate", sweep_rate),
@@ -356,13 +350,7 @@ impl QuasiSteadyModel {
             ("lift_coeff", lift_coeff.len()),
             ("horizontal_coeff", horizontal_coeff.len()),
         ] {
-            if len != n {
-                return Err(WingPowerError::LengthMismatch {
-                    name,
-                    expected: n,
-                    found: len,
-                });
-            }
+            check_len(name, len, n)?;
         }
         for (i, (cl, ch)) in lift_coeff
             .iter_mut()
