@@ -26,6 +26,9 @@ pub enum AeroModel {
 /// Names of the six constraints, in the order of [`Constraints::values`].
 pub const CONSTRAINT_NAMES: [&str; 6] = ["link_ratio", "grashof", "qrr", "amplitude", "fti", "box"];
 
+/// The paper's smallest allowed amplitude φ_min (degrees).
+pub const PHI_MIN_DEG: f64 = 120.0;
+
 /// Everything the evaluator needs besides the design.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct EvaluatorConfig {
@@ -62,7 +65,7 @@ impl EvaluatorConfig {
         Self {
             sim: SimOptions::default(),
             frequency: 15.0,
-            phi_min: 120f64.to_radians(),
+            phi_min: PHI_MIN_DEG.to_radians(),
             fti_min: 0.65,
             qrr_band: 0.01,
             r_max,

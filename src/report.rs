@@ -235,7 +235,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
                 "φ0 (deg)",
                 &phi,
                 15,
-                Some(120.0),
+                Some(crate::evaluate::PHI_MIN_DEG),
             )?;
         }
     }
