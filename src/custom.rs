@@ -273,6 +273,12 @@ impl CustomTopology {
             .atan2(u[0] * w[0] + u[1] * w[1])
     }
 
+    /// Entries of the tolerance vector before the angles: rigid lengths and
+    /// the coordinates of the moving ground pivots.
+    fn linear_entries(&self) -> usize {
+        self.rigid.len() + 2 * self.moving_grounds().count()
+    }
+
     fn moving_grounds(&self) -> impl Iterator<Item = usize> + '_ {
         self.grounds
             .iter()
@@ -364,7 +370,7 @@ impl DesignSpace for CustomTopology {
     /// that moves the third side of its triangle by `t` (REFERENCE §4, as
     /// for the built-in topologies).
     fn tolerance_half_widths(&self, layout: &[P2], t: f64) -> Vec<f64> {
-        let mut w = vec![t; self.tolerance_vector(layout).len() - self.angles.len()];
+        let mut w = vec![t; self.linear_entries()];
         for &(c, a, b) in &self.angles {
             let ang = Self::included_angle(layout, c, a, b);
             let (la, lb) = (Self::dist(layout, c, a), Self::dist(layout, c, b));
@@ -373,7 +379,8 @@ impl DesignSpace for CustomTopology {
         w
     }
     fn perturbed(&self, v: &[f64], nominal: &[P2]) -> Result<Perturbed, AssemblyFailure> {
-        if v.len() != self.tolerance_vector(nominal).len() || v.iter().any(|x| !x.is_finite()) {
+        if v.len() != self.linear_entries() + self.angles.len() || v.iter().any(|x| !x.is_finite())
+        {
             return Err(AssemblyFailure::BadVector);
         }
         let mut layout = nominal.to_vec();
