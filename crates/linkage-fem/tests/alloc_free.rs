@@ -3,16 +3,34 @@
 #![allow(unsafe_code)]
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use linkage_fem::{Mechanism, SimOptions, Simulator};
 
 struct Counting;
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+
+thread_local! {
+    // Per thread: the test harness's main thread (and any other) allocates
+    // while the test runs (its output capture, timers), and a global counter
+    // saw those too: the counts of two identical runs differed by a few
+    // ([11, 15]) in about half of the runs. A const-initialized `Cell` needs
+    // no lazy allocation, so the allocator may touch it.
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count() {
+    // `try_with`: during thread teardown the slot may be gone; such
+    // allocations are not the measured thread's.
+    let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+}
+
+fn allocations() -> usize {
+    ALLOCS.with(Cell::get)
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        count();
         // SAFETY: forwarded unchanged to the system allocator.
         unsafe { System.alloc(layout) }
     }
@@ -21,7 +39,7 @@ unsafe impl GlobalAlloc for Counting {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        count();
         // SAFETY: forwarded unchanged to the system allocator.
         unsafe { System.realloc(ptr, layout, new_size) }
     }
@@ -54,9 +72,9 @@ fn run_allocations_do_not_depend_on_step_count() {
     let mut counts = Vec::new();
     for steps in [90, 720] {
         let mut sim = Simulator::new(&m, &SimOptions::default().with_steps(steps)).unwrap();
-        let before = ALLOCS.load(Ordering::Relaxed);
+        let before = allocations();
         let c = sim.run();
-        counts.push(ALLOCS.load(Ordering::Relaxed) - before);
+        counts.push(allocations() - before);
         assert_eq!(c.len(), steps, "a complete cycle: {:?}", c.outcome);
     }
     // Only the output Cycle's vectors (and the final classification) allocate.
