@@ -29,7 +29,7 @@ use flapmech::pitch::{StiffnessVariable, StopVariable};
 use flapmech::plot::{Mark, Series, xy_plot};
 use flapmech::report::write_report;
 use flapmech::topology::Topology;
-use flapmech::wing_power::PowerMean;
+use flapmech::wing_power::{PowerAccounting, PowerMean};
 use flapmech::workflow::{DesignRecord, Fidelity, WorkflowResult, front_hypervolume, run};
 
 /// Bounds of the hinge stiffness as a design variable, N·m/rad: a decade
@@ -86,6 +86,9 @@ fn compare(args: RunArgs) -> Result<(), FlapError> {
         let mut config = args.workflow_config();
         config.fidelity = Fidelity::Full;
         config.pitch_model = pitch_model(passive.then_some(stiffness));
+        // Every study by what the drive delivers, the prescribed pitch's
+        // actuation included, so that the two pitch models compare.
+        config.power_accounting = PowerAccounting::Total;
         config.pitch_design = design.then_some(STIFFNESS);
         config.stop_design = stop.then_some(if positive { STOP_WIDE } else { STOP });
         if positive {

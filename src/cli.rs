@@ -259,6 +259,10 @@ impl RunArgs {
             c.seed = s;
         }
         c.pitch_model = pitch_model(self.passive_stiffness);
+        if !c.pitch_model.is_prescribed() {
+            // A passive wing's drive pays the pitch through the pivot.
+            c.power_accounting = wing_power::PowerAccounting::Total;
+        }
         c
     }
 }

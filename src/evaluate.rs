@@ -7,11 +7,12 @@ use serde::{Deserialize, Serialize};
 use uvlm2d::{FruitFlyPitch, Hover, PitchProfile, PitchRotation, SampledSweep, SolverConfig};
 use uvlm3d::{FlappingAngles, Motion, Pose};
 use wing_power::quasi_steady::{PitchSweepSamples, QuasiSteadyModel};
-use wing_power::{CycleSamples, CycleSummary, Flapping, WingModel};
+use wing_power::{CycleSamples, CycleSummary, Flapping, PowerAccounting, WingModel};
 
 use std::borrow::Cow;
 use std::sync::Arc;
 
+use crate::drive_power;
 use crate::error::FlapError;
 use crate::pitch::{PitchModel, StiffnessVariable, StopVariable};
 use crate::space::DesignSpace;
@@ -74,6 +75,26 @@ const STOP_NEEDS_STOPS: &str =
 pub const HINGE_STIFFNESS_NAME: &str = "log10_hinge_stiffness";
 /// Name of the stop-angle design entry (degrees from the stroke plane).
 pub const HINGE_STOP_NAME: &str = "hinge_stop_deg";
+
+/// A passive pitch is judged by the total power (the wing model's
+/// accounting is set to it), and the total power needs a model that
+/// resolves the pitch moment.
+fn check_accounting(config: &mut EvaluatorConfig) -> Result<(), FlapError> {
+    if !config.pitch_model.is_prescribed() {
+        // No sweep-only reading exists for a passive wing: the sweep's
+        // drive pays the pitch through the pivot (docs/conventions.md).
+        config.wing = wing_power::WingModelBuilder::from(config.wing)
+            .power_accounting(PowerAccounting::Total)
+            .build()?;
+    }
+    let total = config.wing.power_accounting() == PowerAccounting::Total;
+    if total && !matches!(config.aero, AeroModel::Uvlm(_)) {
+        return Err(FlapError::Config(
+            "the total power (sweep and pitch) needs the pitch moment of the 2-D UVLM (--aero suction or shedding); the quasi-steady and 3-D models give the sweep's power only".into(),
+        ));
+    }
+    Ok(())
+}
 
 /// Names of the six constraints, in the order of [`Constraints::values`].
 pub const CONSTRAINT_NAMES: [&str; 6] = ["link_ratio", "grashof", "qrr", "amplitude", "fti", "box"];
@@ -212,6 +233,11 @@ pub struct SweepHistory {
     pub c_l: Vec<f64>,
     /// C_H.
     pub c_h: Vec<f64>,
+    /// The pitch's power p̃ in ½ρU_ref³S ([`crate::drive_power`]); empty
+    /// where the aerodynamic model gives no pitch moment (the quasi-steady
+    /// model, the 3-D UVLM).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pitch_power: Vec<f64>,
 }
 
 /// Full evaluation of one design.
@@ -245,9 +271,18 @@ impl Evaluator {
     }
 
     /// An evaluator for any design space (e.g. a user-defined topology).
+    ///
+    /// With a passive pitch the wing model's power accounting becomes
+    /// [`PowerAccounting::Total`]: the drive pays the pitch's work through
+    /// the pivot ([`crate::drive_power`]), so no sweep-only power exists.
+    ///
+    /// # Errors
+    /// [`FlapError::Config`] for a bad frequency or box, pitch design
+    /// variables without the passive hinge (and stops) they act on, or the
+    /// total power with a model that gives no pitch moment.
     pub fn for_space(
         space: Arc<dyn DesignSpace>,
-        config: EvaluatorConfig,
+        mut config: EvaluatorConfig,
     ) -> Result<Self, FlapError> {
         if !(config.frequency.is_finite() && config.frequency > 0.0) {
             return Err(FlapError::Config(format!(
@@ -260,6 +295,7 @@ impl Evaluator {
                 "the box needs at least 3 vertices".into(),
             ));
         }
+        check_accounting(&mut config)?;
         if let Some(v) = &config.pitch_design {
             v.validate()?;
             if config.pitch_model.is_prescribed() {
@@ -393,6 +429,21 @@ impl Evaluator {
         )?)
     }
 
+    /// The representative chord's inertia about a pitch axis `pivot`
+    /// chords behind the leading edge, in the solver's units: the wing's
+    /// mass (`WingModel::wing_mass`) spread evenly over the chord, as for
+    /// [`crate::pitch::PassiveHinge::membrane_wing`].
+    pub fn chord_inertia(&self, pivot: f64) -> drive_power::ChordInertia {
+        let w = &self.config.wing;
+        let c = w.geometry().mean_chord();
+        let mass = w.wing_mass() / (0.5 * w.fluid().density * c * c * w.geometry().length);
+        let (inertia, static_moment) = uvlm2d::pitch_analysis::uniform_chord(mass, pivot);
+        drive_power::ChordInertia {
+            inertia,
+            static_moment,
+        }
+    }
+
     /// The wing of [`AeroModel::Uvlm3d`]: the robofly outline with its
     /// chords stretched to the wing model's R²/S (its r̂2, r̂3 stay the
     /// outline's).
@@ -435,8 +486,20 @@ impl Evaluator {
             AeroModel::Uvlm(cfg) => {
                 let re = c.wing.reynolds_number(flapping)?;
                 let cfg = cfg.clone().with_reynolds(re);
-                let sol = match &c.pitch_model {
-                    PitchModel::Prescribed => uvlm2d::solve(&kin, &cfg)?,
+                let (sol, pitch_power) = match &c.pitch_model {
+                    PitchModel::Prescribed => {
+                        let sol = uvlm2d::solve(&kin, &cfg)?;
+                        let chord = self.chord_inertia(cfg.pivot);
+                        let range = sol.last_cycle_range();
+                        let p = drive_power::prescribed_pitch_power(
+                            &kin,
+                            &cfg,
+                            &sol.history,
+                            chord,
+                            range,
+                        );
+                        (sol, p)
+                    }
                     PitchModel::Passive(h) => {
                         let scales = c.wing.reference_scales(flapping)?;
                         let g = c.wing.geometry();
@@ -449,12 +512,19 @@ impl Evaluator {
                         let cfg = cfg.with_pivot(h.pivot);
                         // The pitch is integrated; the fruit-fly history of
                         // `kin` is ignored by the passive solver.
-                        uvlm2d::solve_passive(
+                        let out = uvlm2d::solve_passive(
                             &kin,
                             &cfg,
                             &uvlm2d::passive::PassiveConfig::new(hinge),
-                        )?
-                        .solution
+                        )?;
+                        let range = out.solution.last_cycle_range();
+                        let p = drive_power::passive_pitch_power(
+                            &out.solution.history,
+                            &out.pitch,
+                            hinge.static_moment,
+                            range,
+                        );
+                        (out.solution, p)
                     }
                 };
                 let v = sol.last_cycle();
@@ -465,6 +535,7 @@ impl Evaluator {
                     alpha: v.alpha.to_vec(),
                     c_l: v.c_l.to_vec(),
                     c_h: v.c_h.to_vec(),
+                    pitch_power: pitch_power,
                 }
             }
             AeroModel::QuasiSteady | AeroModel::Uvlm3d(_) if !c.pitch_model.is_prescribed() => {
@@ -505,13 +576,16 @@ impl Evaluator {
                 last_cycle_3d(&sol, &motion, g.r2_hat_squared, g.r3_hat_cubed)?
             }
         };
-        let cs = CycleSamples::new(
+        let mut cs = CycleSamples::new(
             &history.t,
             &history.sweep,
             &history.sweep_accel,
             &history.c_l,
             &history.c_h,
         )?;
+        if !history.pitch_power.is_empty() {
+            cs = cs.with_pitch_power(&history.pitch_power)?;
+        }
         let summary = c.wing.evaluate(&cs, flapping)?;
         Ok(Aero { summary, history })
     }

@@ -63,6 +63,7 @@ pub use wing_power;
 pub mod baseline;
 pub mod cli;
 pub mod custom;
+pub mod drive_power;
 pub mod error;
 pub mod evaluate;
 pub mod kinematics;

@@ -133,6 +133,7 @@ fn a_quick_passive_workflow_runs_and_refuses_a_quasi_steady_screen() {
     let mut c = WorkflowConfig::quick();
     c.progress = false;
     c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+    c.power_accounting = flapmech::wing_power::PowerAccounting::Total;
     let d = tmp("full");
     let r = run(Topology::D, &c, &RunDir::create(&d).unwrap()).unwrap();
     assert!(!r.pareto.is_empty());
@@ -192,6 +193,7 @@ fn the_hinge_stiffness_can_be_a_design_variable() {
     let mut c = WorkflowConfig::quick();
     c.progress = false;
     c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+    c.power_accounting = flapmech::wing_power::PowerAccounting::Total;
     c.pitch_design = Some(var);
     let r = run(Topology::D, &c, &RunDir::create(&dir).unwrap()).unwrap();
     let n = Topology::D.design_len();
@@ -241,6 +243,7 @@ fn the_stop_angle_can_be_a_design_variable_with_the_stiffness() {
     let mut c = WorkflowConfig::quick();
     c.progress = false;
     c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+    c.power_accounting = flapmech::wing_power::PowerAccounting::Total;
     c.pitch_design = Some(kv);
     c.stop_design = Some(sv);
     let r = run(Topology::D, &c, &RunDir::create(&dir).unwrap()).unwrap();

@@ -102,6 +102,13 @@ pub struct WorkflowConfig {
     /// left out of the saved settings when plain.
     #[serde(default, skip_serializing_if = "is_plain_mean")]
     pub power_mean: wing_power::PowerMean,
+    /// Which parts of the power the drive delivers designs are judged by:
+    /// the paper's sweep only (default) or sweep and pitch. A passive pitch
+    /// needs [`wing_power::PowerAccounting::Total`] (the drive pays the
+    /// pitch through the pivot). Left out of the saved settings when the
+    /// sweep's, so runs from before the option resume.
+    #[serde(default, skip_serializing_if = "wing_power::PowerAccounting::is_sweep")]
+    pub power_accounting: wing_power::PowerAccounting,
 }
 
 fn is_plain_mean(p: &wing_power::PowerMean) -> bool {
@@ -133,6 +140,7 @@ impl WorkflowConfig {
             pitch_design: None,
             stop_design: None,
             power_mean: wing_power::PowerMean::Plain,
+            power_accounting: wing_power::PowerAccounting::Sweep,
         }
     }
 
@@ -536,6 +544,14 @@ pub fn run_space(
     config: &WorkflowConfig,
     dir: &RunDir,
 ) -> Result<WorkflowResult, FlapError> {
+    if !config.pitch_model.is_prescribed() && config.power_accounting.is_sweep() {
+        // The saved settings must say what the numbers are: a passive run is
+        // judged by the total power, and a run directory from before that
+        // accounting (which said nothing) must not resume into it.
+        return Err(FlapError::Config(
+            "a passive pitch is judged by the total power (the drive pays the pitch through the pivot): set power_accounting to Total".into(),
+        ));
+    }
     dir.claim(&fingerprint(
         space.as_ref(),
         baseline_label,
@@ -558,9 +574,10 @@ pub fn run_space(
     ecfg.pitch_model = config.pitch_model.clone();
     ecfg.pitch_design = config.pitch_design;
     ecfg.stop_design = config.stop_design;
-    if !is_plain_mean(&config.power_mean) {
+    if !is_plain_mean(&config.power_mean) || !config.power_accounting.is_sweep() {
         ecfg.wing = wing_power::WingModel::builder()
             .power_mean(config.power_mean)
+            .power_accounting(config.power_accounting)
             .build()?;
     }
     let evaluator = Evaluator::for_space(space.clone(), ecfg)?;

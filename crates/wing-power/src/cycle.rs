@@ -96,6 +96,7 @@ pub struct CycleSamples<'a> {
     pub(crate) sweep_accel: &'a [f64],
     pub(crate) lift_coeff: &'a [f64],
     pub(crate) horizontal_coeff: &'a [f64],
+    pub(crate) pitch_power: Option<&'a [f64]>,
     pub(crate) step: f64,
 }
 
@@ -132,8 +133,30 @@ impl<'a> CycleSamples<'a> {
             sweep_accel,
             lift_coeff,
             horizontal_coeff,
+            pitch_power: None,
             step,
         })
+    }
+
+    /// Adds the pitch's power `p̃ = P_pitch / (½ ρ U_ref³ S)` at each sample
+    /// (S = R c̄ the wing area; [`crate::WingModel::section_power_unit`]):
+    /// the power the drive delivers to pitch the wing, computed by the
+    /// aerodynamic model's caller from the pitch dynamics of the
+    /// representative chord. Counted in `P_mech` only with
+    /// [`crate::PowerAccounting::Total`], reported in either accounting.
+    ///
+    /// # Errors
+    /// [`WingPowerError::LengthMismatch`] or [`WingPowerError::NonFinite`].
+    pub fn with_pitch_power(mut self, pitch_power: &'a [f64]) -> Result<Self> {
+        check_series("pitch_power", pitch_power, self.time.len())?;
+        self.pitch_power = Some(pitch_power);
+        Ok(self)
+    }
+
+    /// The pitch's power series, when given.
+    #[must_use]
+    pub fn pitch_power(&self) -> Option<&'a [f64]> {
+        self.pitch_power
     }
 
     /// Number of samples.

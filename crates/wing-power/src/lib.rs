@@ -97,7 +97,7 @@ pub use geometry::{
 };
 pub use model::{
     AMPLITUDE_TOLERANCE, CLOSURE_TOLERANCE, CycleHistory, CycleSummary, PERIOD_TOLERANCE,
-    PowerMean, ReferenceScales, WingModel, WingModelBuilder,
+    PowerAccounting, PowerMean, ReferenceScales, WingModel, WingModelBuilder,
 };
 pub use scaling::{BuilderUnits, EqualLiftComparison, FrequencyScaling, OperatingPoint};
 pub use structure::{

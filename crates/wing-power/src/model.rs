@@ -20,16 +20,92 @@ pub const CLOSURE_TOLERANCE: f64 = 0.01;
 /// sweeps `2 φ0` per cycle and larger for a defective (multi-reversal) stroke.
 pub const AMPLITUDE_TOLERANCE: f64 = 0.01;
 
-/// Which cycle mean of `P_mech(t)` a design is judged by.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+/// Which cycle mean of `P_mech(t)` a design is judged by: how much of the
+/// power the wing returns to the drive (negative `P_mech`) the drive
+/// recovers.
+///
+/// With `P⁺ = max(P_mech, 0)` and `P⁻ = min(P_mech, 0)`, a drive that
+/// recovers the fraction η of the returned power needs `⟨P⁺⟩ + η⟨P⁻⟩`:
+/// η = 1 is [`PowerMean::Plain`], η = 0 [`PowerMean::PositivePart`].
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[non_exhaustive]
 pub enum PowerMean {
-    /// Plain cycle mean: power returned by the wing (negative `P_mech`) is
-    /// recovered. The paper's reading (REFERENCE §2 ruling), the default.
+    /// Plain cycle mean (η = 1): power returned by the wing is recovered
+    /// in full. The paper's reading (REFERENCE §2 ruling), the default.
     #[default]
     Plain,
-    /// Mean of `max(P_mech, 0)`: a drive that cannot take energy back.
+    /// Mean of `max(P_mech, 0)` (η = 0): a drive that cannot take energy
+    /// back (a brushed DC motor behind a diode-protected driver, a
+    /// non-backdrivable gear).
     PositivePart,
+    /// A drive that recovers the fraction `recovery` ∈ [0, 1] of the power
+    /// the wing returns (regenerative braking with a stated efficiency).
+    Regenerative {
+        /// Recovered fraction η of the returned power, 0 to 1.
+        recovery: f64,
+    },
+}
+
+impl PowerMean {
+    /// The recovered fraction η: 1 for the plain mean, 0 for the positive
+    /// part.
+    #[must_use]
+    pub fn recovery(&self) -> f64 {
+        match self {
+            Self::Plain => 1.0,
+            Self::PositivePart => 0.0,
+            Self::Regenerative { recovery } => *recovery,
+        }
+    }
+
+    /// `⟨P⁺⟩ + η⟨P⁻⟩` from the plain mean and the mean positive part.
+    #[must_use]
+    pub fn of(&self, mean: f64, mean_positive: f64) -> f64 {
+        match self {
+            // Exact, not through η: the two classic means keep their bits.
+            Self::Plain => mean,
+            Self::PositivePart => mean_positive,
+            Self::Regenerative { recovery } => {
+                mean_positive + recovery * (mean - mean_positive)
+            }
+        }
+    }
+
+    /// Checks η ∈ [0, 1].
+    ///
+    /// # Errors
+    /// [`WingPowerError::OutOfRange`] for a fraction outside [0, 1] or NaN.
+    pub fn validate(&self) -> Result<()> {
+        crate::error::in_range("power recovery fraction", self.recovery(), 0.0, 1.0).map(|_| ())
+    }
+}
+
+/// Which parts of the power the drive delivers a design is judged by.
+///
+/// The sweep's power (aerodynamic and inertial, paper Eq. power) is always
+/// counted. The pitch's power is what the drive pays to pitch the wing:
+/// with a passive hinge the work it delivers through the pivot (the
+/// chord's static moment couples the pitch to the sweep), with a prescribed
+/// pitch also the work of the pitch actuation
+/// ([`CycleSamples::with_pitch_power`]). The paper neglects it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[non_exhaustive]
+pub enum PowerAccounting {
+    /// The sweep's power only (the paper's Eq. power); the pitch's power,
+    /// when given, is reported beside it ([`CycleSummary::mean_pitch_power`]).
+    #[default]
+    Sweep,
+    /// Sweep and pitch: everything the drive delivers. Needs the pitch
+    /// power series.
+    Total,
+}
+
+impl PowerAccounting {
+    /// Whether this is the paper's sweep-only accounting.
+    #[must_use]
+    pub fn is_sweep(&self) -> bool {
+        matches!(self, Self::Sweep)
+    }
 }
 
 /// Dimensional reference scales of one operating point (paper App. A).
@@ -58,6 +134,9 @@ pub struct CycleSummary {
     pub scales: ReferenceScales,
     /// Which mean power the design is judged by (see [`CycleSummary::design_power`]).
     pub power_mean: PowerMean,
+    /// Which parts of the power `P_mech` holds.
+    #[serde(default)]
+    pub power_accounting: PowerAccounting,
     /// Number of samples the means are taken over (one period, no repeat).
     pub samples_used: usize,
     /// Cycle mean `C̄_L`.
@@ -76,6 +155,10 @@ pub struct CycleSummary {
     pub mean_aerodynamic_power: f64,
     /// Cycle mean of the inertial part `I Ω̇ Ω`, W (≈ 0 for a closed cycle).
     pub mean_inertial_power: f64,
+    /// Cycle mean of the pitch's power, W (in `P_mech` only with
+    /// [`PowerAccounting::Total`]); NaN when the samples carry none.
+    #[serde(default = "nan")]
+    pub mean_pitch_power: f64,
     /// `max |P_mech|`, W.
     pub peak_power: f64,
     /// Peak input torque `τ0 = max |P_mech| / (2π f)` of a lossless
@@ -87,10 +170,7 @@ impl CycleSummary {
     /// The mean power selected by [`CycleSummary::power_mean`], W.
     #[must_use]
     pub fn design_power(&self) -> f64 {
-        match self.power_mean {
-            PowerMean::Plain => self.mean_power,
-            PowerMean::PositivePart => self.mean_positive_power,
-        }
+        self.power_mean.of(self.mean_power, self.mean_positive_power)
     }
 
     /// Frequency-scaling constants `L̄ = c f²`, `P̄ = d f³`, `τ0 = e f²`.
@@ -134,7 +214,10 @@ pub struct CycleHistory {
     pub inertial_torque: Vec<f64>,
     /// Torque the mechanism applies, `τ_mech = τ_inertial - τ_aero`, N·m.
     pub mechanism_torque: Vec<f64>,
-    /// Power `P_mech = τ_mech Ω`, W.
+    /// The pitch's power, W (zeros when the samples carry none).
+    pub pitch_power: Vec<f64>,
+    /// Power `P_mech = τ_mech Ω` (plus the pitch's power with
+    /// [`PowerAccounting::Total`]), W.
     pub power: Vec<f64>,
     /// Input torque of a lossless mechanism `τ_in = P_mech / (2π f)`, N·m.
     pub input_torque: Vec<f64>,
@@ -147,7 +230,7 @@ impl CycleHistory {
         }
     }
 
-    fn columns_mut(&mut self) -> [&mut Vec<f64>; 8] {
+    fn columns_mut(&mut self) -> [&mut Vec<f64>; 9] {
         [
             &mut self.time,
             &mut self.sweep_rate,
@@ -155,6 +238,7 @@ impl CycleHistory {
             &mut self.aerodynamic_torque,
             &mut self.inertial_torque,
             &mut self.mechanism_torque,
+            &mut self.pitch_power,
             &mut self.power,
             &mut self.input_torque,
         ]
@@ -173,6 +257,11 @@ pub struct WingModelBuilder {
     pub fluid: Fluid,
     /// Mean power the design is judged by.
     pub power_mean: PowerMean,
+    /// Which parts of the power the design is judged by; left out of the
+    /// serialized form when the paper's sweep-only one, so older saved
+    /// models read back unchanged.
+    #[serde(default, skip_serializing_if = "PowerAccounting::is_sweep")]
+    pub power_accounting: PowerAccounting,
 }
 
 impl WingModelBuilder {
@@ -204,15 +293,22 @@ impl WingModelBuilder {
         self
     }
 
+    /// Sets which parts of the power designs are judged by.
+    #[must_use]
+    pub fn power_accounting(mut self, power_accounting: PowerAccounting) -> Self {
+        self.power_accounting = power_accounting;
+        self
+    }
     /// Validates the parts and builds the model.
     ///
     /// # Errors
-    /// Whatever [`WingGeometry::validate`], [`WingStructure::validate`] or
-    /// [`Fluid::validate`] reports.
+    /// Whatever [`WingGeometry::validate`], [`WingStructure::validate`],
+    /// [`Fluid::validate`] or [`PowerMean::validate`] reports.
     pub fn build(self) -> Result<WingModel> {
         self.geometry.validate()?;
         self.structure.validate()?;
         self.fluid.validate()?;
+        self.power_mean.validate()?;
         Ok(WingModel::from_valid_parts(self))
     }
 }
@@ -252,6 +348,10 @@ impl Default for WingModel {
     fn default() -> Self {
         Self::paper()
     }
+}
+
+fn nan() -> f64 {
+    f64::NAN
 }
 
 /// `sign(x)` with `sign(0) = 0`.
@@ -315,6 +415,20 @@ impl WingModel {
     #[must_use]
     pub fn power_mean(&self) -> PowerMean {
         self.parts.power_mean
+    }
+    /// Which parts of the power designs are judged by.
+    #[must_use]
+    pub fn power_accounting(&self) -> PowerAccounting {
+        self.parts.power_accounting
+    }
+    /// `½ ρ U_ref³ S`, W: the unit of [`CycleSamples::with_pitch_power`]'s
+    /// series at an operating point.
+    ///
+    /// # Errors
+    /// See [`Flapping::validate`].
+    pub fn section_power_unit(&self, flapping: Flapping) -> Result<f64> {
+        let u = self.reference_scales(flapping)?.velocity;
+        Ok(0.5 * self.parts.fluid.density * u * u * u * self.parts.geometry.area())
     }
 
     /// Moment of inertia of the wing about the stroke axis, kg·m².
@@ -451,6 +565,14 @@ impl WingModel {
         let aero_k = self.aero_torque_factor * w_ref_sq;
         let inertial_k = self.inertial_torque_factor * w_ref_sq;
         let to_input_torque = 1.0 / (core::f64::consts::TAU * flapping.frequency);
+        let accounting = self.parts.power_accounting;
+        let pitch_k = match (cycle.pitch_power, accounting) {
+            (Some(_), _) => self.section_power_unit(flapping)?,
+            (None, PowerAccounting::Total) => return Err(WingPowerError::MissingPitchPower),
+            (None, PowerAccounting::Sweep) => 0.0,
+        };
+        let total = matches!(accounting, PowerAccounting::Total);
+        let mut sum_pitch = 0.0;
 
         let mut sum_cl = 0.0;
         let mut sum_cd = 0.0;
@@ -470,7 +592,12 @@ impl WingModel {
             let tau_aero = ch * aero_k;
             let tau_inertial = cycle.sweep_accel[i] * inertial_k;
             let tau_mech = tau_inertial - tau_aero;
-            let power = tau_mech * omega;
+            let pitch = cycle.pitch_power.map_or(0.0, |p| p[i] * pitch_k);
+            let power = if total {
+                tau_mech * omega + pitch
+            } else {
+                tau_mech * omega
+            };
             if let Some(h) = history.as_deref_mut() {
                 h.time.push(cycle.time[i] * scales.time);
                 h.sweep_rate.push(omega);
@@ -478,6 +605,7 @@ impl WingModel {
                 h.aerodynamic_torque.push(tau_aero);
                 h.inertial_torque.push(tau_inertial);
                 h.mechanism_torque.push(tau_mech);
+                h.pitch_power.push(pitch);
                 h.power.push(power);
                 h.input_torque.push(power * to_input_torque);
             }
@@ -492,6 +620,7 @@ impl WingModel {
             sum_positive += power.max(0.0);
             sum_aero -= tau_aero * omega;
             sum_inertial += tau_inertial * omega;
+            sum_pitch += pitch;
             peak = peak.max(power.abs());
         }
 
@@ -517,6 +646,7 @@ impl WingModel {
             ("mean positive power", sum_positive),
             ("mean aerodynamic power", sum_aero),
             ("mean inertial power", sum_inertial),
+            ("mean pitch power", sum_pitch),
             ("mean lift", mean_cl * lift_k),
             ("peak power", peak),
         ] {
@@ -526,6 +656,7 @@ impl WingModel {
             flapping,
             scales,
             power_mean: self.parts.power_mean,
+            power_accounting: accounting,
             samples_used: m,
             mean_lift_coefficient: mean_cl,
             mean_drag_coefficient: sum_cd * inv,
@@ -535,6 +666,11 @@ impl WingModel {
             mean_positive_power: sum_positive * inv,
             mean_aerodynamic_power: sum_aero * inv,
             mean_inertial_power: sum_inertial * inv,
+            mean_pitch_power: if cycle.pitch_power.is_some() {
+                sum_pitch * inv
+            } else {
+                f64::NAN
+            },
             peak_power: peak,
             peak_input_torque: peak * to_input_torque,
         })
