@@ -110,7 +110,56 @@ fn the_power_mean_of_a_workflow_reaches_its_evaluations() {
     let (plain, positive) = (summary(PowerMean::Plain), summary(PowerMean::PositivePart));
     assert_eq!(r.baseline.power_w, positive.mean_positive_power);
     assert_eq!(plain.mean_positive_power, positive.mean_positive_power);
-    assert!(positive.mean_positive_power > plain.mean_power);
+    // The reported baseline power must be the mean of max(P_mech, 0) over
+    // the run's own baseline cycle. Recomputed here from the samples with
+    // the paper's Eq. power, P_mech = ρ Ω_ref³ R³ S (K Ω̃' − ½ C_H r̂3³) Ω̃,
+    // K = (ρ_w/ρ) t̃_w r̂2³ (Ω_ref = 2 φ0 f), not with the model's torque
+    // path, and averaged here: the same arithmetic up to the order of the
+    // operations, so to round-off (1e-12 relative; a sum of positive terms).
+    let h = r.baseline.history.as_ref().expect("baseline history");
+    let wing = WingModel::paper();
+    let g = wing.geometry();
+    let phi0 = r.baseline.phi0_deg.to_radians();
+    let f = EvaluatorConfig::paper(Topology::D, b.region()).frequency;
+    let w_ref = 2.0 * phi0 * f;
+    let a = wing.fluid().density * w_ref.powi(3) * g.length.powi(3) * g.area();
+    let k = wing.inertia_parameter();
+    // One period T̃ = 2 φ0 r̂2 r_a of samples: a closed history repeats its
+    // first sample at the end, which must not count twice.
+    let period = 2.0 * phi0 * g.r2_hat() * g.aspect_ratio;
+    let n = h.t.len();
+    let dt = h.t[1] - h.t[0];
+    let m = if (h.t[n - 1] - h.t[0] - period).abs() < 0.5 * dt {
+        n - 1
+    } else {
+        n
+    };
+    assert!(
+        (m as f64 * dt - period).abs() < 0.01 * period,
+        "{m} samples of {dt} do not span T̃ = {period}"
+    );
+    let p: Vec<f64> = (0..m)
+        .map(|i| a * (k * h.sweep_accel[i] - 0.5 * h.c_h[i] * g.r3_hat_cubed) * h.sweep[i])
+        .collect();
+    let mean_positive = p.iter().map(|v| v.max(0.0)).sum::<f64>() / m as f64;
+    let mean_plain = p.iter().sum::<f64>() / m as f64;
+    let rel = |x: f64, y: f64| (x - y).abs() / y.abs();
+    eprintln!(
+        "baseline, {m} of {n} samples: mean max(P, 0) {mean_positive:.9e} W (reported {:.9e}, rel. {:.1e}); plain mean {mean_plain:.9e} W (reported {:.9e}, rel. {:.1e})",
+        r.baseline.power_w,
+        rel(r.baseline.power_w, mean_positive),
+        plain.mean_power,
+        rel(plain.mean_power, mean_plain)
+    );
+    assert!(rel(r.baseline.power_w, mean_positive) < 1e-12);
+    assert!(rel(plain.mean_power, mean_plain) < 1e-12);
+    // The comparison can tell the two means apart: the baseline cycle has a
+    // phase of negative power, so the plain mean is more than a million
+    // tolerances away from the positive part.
+    assert!(
+        rel(mean_plain, mean_positive) > 1e-6,
+        "no negative phase: {mean_plain} vs {mean_positive}"
+    );
     // Left out of the saved settings only when plain.
     let saved = std::fs::read_to_string(dir.file("config.json")).unwrap();
     assert!(saved.contains("PositivePart"), "{saved}");

@@ -23,6 +23,11 @@
 //!   a leading-edge pivot, sweeping the hinge stiffness through the
 //!   natural frequency.
 //!
+//! Neither claim is a number, so each test counts the cases that agree
+//! with it (stated thresholds), prints "agree N of M", and asserts N at or
+//! above a floor: what the model achieves now, so an improvement passes
+//! and a regression fails. No test lists which cases deviate.
+//!
 //! Run with `--nocapture` for the tables.
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
@@ -117,19 +122,24 @@ fn the_rebuilt_aerodynamic_moment_is_the_passive_solvers() {
     );
 }
 
-/// Cases whose net rotational power came out POSITIVE in this model (the
-/// hinge must supply power: a deviation from Bergou et al.'s sign), as
-/// (rotation, pivot, wing) in the order the test runs them: measured, not
-/// chosen (docs/validation.md). Every other case must be negative.
-const POSITIVE: [(&str, f64, &str); 7] = [
-    ("advanced", 0.0, "massless"),
-    ("advanced", 0.0, "membrane"),
-    ("symmetric", 0.0, "massless"),
-    ("advanced", 0.1, "massless"),
-    ("advanced", 0.1, "membrane"),
-    ("symmetric", 0.1, "massless"),
-    ("advanced", 0.25, "massless"),
-];
+/// Tolerance of the agreement with Bergou et al.'s sign, as a fraction of
+/// the case's gross rotational power |P_aero| + |P_in| (the two terms whose
+/// sum is P_rot; |P_in| = 0 for the massless wing): a case agrees when
+/// P_rot < BERGOU_TOLERANCE·(|P_aero| + |P_in|). A positive P_rot below that
+/// is not a resolved deviation: one-off runs at (N, N_t) = (20, 1) and
+/// (40, 2) moved P_rot by up to 13 % of the gross power from its value at
+/// (20, 2) (docs/validation.md, section 1; the most in the massless cases,
+/// whose gross power is smallest), so the sign of anything below 15 % is
+/// within the discretisation change. The count does not depend on the
+/// choice: any tolerance above −0.116 and up to +0.228 gives the same
+/// cases (the nearest ratios P_rot/gross on either side).
+const BERGOU_TOLERANCE: f64 = 0.15;
+
+/// Number of the 18 cases that must agree with the published sign: what
+/// the model achieves now (docs/validation.md), so it is a FLOOR, not a
+/// snapshot. A model that agrees in more cases passes (raise the floor and
+/// re-report); one that agrees in fewer fails.
+const BERGOU_AGREEMENT_FLOOR: usize = 11;
 
 #[test]
 fn bergou_rotational_power_of_prescribed_hover() {
@@ -151,7 +161,9 @@ fn bergou_rotational_power_of_prescribed_hover() {
         ("symmetric", PitchRotation::Symmetric),
         ("delayed", PitchRotation::Delayed),
     ];
-    let mut positive = Vec::new();
+    // (rotation, pivot, wing, P_rot, |P_aero| + |P_in|) at the paper's
+    // resolution, for the agreement table.
+    let mut cases = Vec::new();
     for pivot in [0.0, 0.1, 0.25] {
         for (name, rot) in rotations {
             // The paper's resolution (N = 20, N_t = 2) and a coarse one: the
@@ -192,20 +204,51 @@ fn bergou_rotational_power_of_prescribed_hover() {
                     signs[0], signs[1],
                     "{name}, x_p {pivot}, {wing}: sign depends on N"
                 );
-                if signs[0] {
-                    positive.push((name, pivot, wing));
-                }
+                let p = &runs[0].2;
+                let gross = p.aero.abs() + (m * p.inertial_per_mass).abs();
+                cases.push((name, pivot, wing, p.net(m), gross));
             }
         }
     }
-    eprintln!("positive net rotational power (hinge must supply power): {positive:?}");
-    // The published sign is negative for every case; this model agrees
-    // except in the cases of `POSITIVE` (advanced rotation for the massless
-    // wing at every pivot and for the membrane wing at x_p ≤ 0.1; symmetric
-    // rotation for the massless wing at x_p ≤ 0.1), which are pinned so
-    // that a change either way fails here and must be re-reported.
-    assert_eq!(positive, POSITIVE.to_vec());
+    // The agreement with the published sign (negative net rotational power
+    // in every case), at the paper's resolution.
+    eprintln!("\nagreement with Bergou et al. 2007 (P_rot < 0 in all cases), N = 20, N_t = 2:");
+    eprintln!("| rotation | x_p | wing | P_rot | |P_aero| + |P_in| | P_rot / gross | agrees |");
+    eprintln!("|---|---|---|---|---|---|---|");
+    let mut agree = 0;
+    for (name, pivot, wing, p_rot, gross) in &cases {
+        let agrees = *p_rot < BERGOU_TOLERANCE * gross;
+        agree += usize::from(agrees);
+        eprintln!(
+            "| {name} | {pivot} | {wing} | {p_rot:+.4} | {gross:.4} | {:+.3} | {} |",
+            p_rot / gross,
+            if agrees { "yes" } else { "**no**" }
+        );
+    }
+    eprintln!(
+        "agree {agree} of {} (tolerance P_rot < {BERGOU_TOLERANCE}·(|P_aero| + |P_in|)); floor {BERGOU_AGREEMENT_FLOOR}",
+        cases.len()
+    );
+    assert_eq!(cases.len(), 18);
+    assert!(
+        agree >= BERGOU_AGREEMENT_FLOOR,
+        "agreement with Bergou et al.'s sign fell to {agree} of 18, below the floor {BERGOU_AGREEMENT_FLOOR}"
+    );
 }
+
+/// Number of the checked cases of the Ishihara test (f ≤ 0.75 f_n,flow;
+/// eight on its grid) that must agree with the published claim in both
+/// parts, phase lead and sinusoidal shape: what the model achieves now
+/// (docs/validation.md), so a FLOOR, not a snapshot. A model that agrees in
+/// more cases passes (raise the floor and re-report); one that agrees in
+/// fewer fails.
+const ISHIHARA_AGREEMENT_FLOOR: usize = 7;
+
+/// Number of those cases whose pitch must lead in every analysed cycle, the
+/// claim's sign part: a floor as well, here at every checked case (the
+/// model achieves all eight), so any lost lead fails on its own even if a
+/// gain in shape elsewhere kept the total.
+const ISHIHARA_LEAD_FLOOR: usize = 8;
 
 /// Mean of `f` over `cycles`.
 fn mean_of(cycles: &[CycleResponse], f: impl Fn(&CycleResponse) -> f64) -> f64 {
@@ -251,12 +294,14 @@ fn ishihara_pitch_leads_and_is_sinusoidal_below_the_torsional_frequency() {
     // "Well below" the natural frequency: f ≤ 0.75 f_n,flow (any bound
     // between 0.6 and 0.95 selects the same cases of this grid).
     const WELL_BELOW: f64 = 0.75;
-    // Checked cases whose pitch came out LESS sinusoidal than SINUSOIDAL
-    // (a deviation from the published shape, measured, not chosen:
-    // docs/validation.md), as (wing, period, f/f_n,a); pinned so that a
-    // change either way fails here.
-    const NOT_SINUSOIDAL: [(&str, f64, f64); 1] = [("membrane", 11.2, 0.35)];
-    let mut not_sinusoidal = Vec::new();
+    // A checked case agrees with the published claim when its pitch
+    // (a) leads: both pitch reversals ahead of the stroke reversals and the
+    // first harmonic ahead of the in-phase response, in every analysed
+    // cycle (strict signs, no tolerance: the claim is a sign), and
+    // (b) is approximately sinusoidal: mean share above SINUSOIDAL.
+    // The floors are ISHIHARA_AGREEMENT_FLOOR and ISHIHARA_LEAD_FLOOR.
+    // (wing, period, f/f_n,a, f/f_n,flow, leads, share) of each checked case.
+    let mut cases = Vec::new();
 
     // The response is statistically steady after a few cycles but not
     // exactly periodic (the chord meets its own wake; the lightly damped
@@ -266,7 +311,6 @@ fn ishihara_pitch_leads_and_is_sinusoidal_below_the_torsional_frequency() {
     const CYCLES: usize = 12;
     const STATS: usize = 4;
     let ratios = [0.2, 0.35, 0.5, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0];
-    let mut checked = 0;
     // Periods: T̃ = 5.6, a 2.8-chord peak-to-peak stroke (Wang, Birch &
     // Dickinson 2004's 2-D hover, A₀/c = 2.8), and T̃ = 11.2, the project's
     // standard stroke (5.6 chords). Wings: the membrane wing and one ten
@@ -340,22 +384,13 @@ fn ishihara_pitch_leads_and_is_sinusoidal_below_the_torsional_frequency() {
                     mean_of(&cycles, |c| c.change_deg),
                 );
                 // Well below the torsional natural frequency in the flow the
-                // published trend must hold: in every analysed cycle both
-                // pitch reversals ahead of the stroke reversals and the
-                // first harmonic ahead of the in-phase response (strict
-                // signs: the claim is a sign), and the pitch approximately
-                // sinusoidal on average.
+                // published trend is expected: record the case for the
+                // agreement count.
                 if r_flow <= WELL_BELOW {
-                    checked += 1;
-                    for c in &cycles {
-                        assert!(
-                            c.leads[0] > 0.0 && c.leads[1] > 0.0 && c.harmonic_lead > 0.0,
-                            "{wing}, T̃ {period}, r {r}: pitch does not lead: {c:?}"
-                        );
-                    }
-                    if share <= SINUSOIDAL {
-                        not_sinusoidal.push((wing, period, r));
-                    }
+                    let leads_always = cycles
+                        .iter()
+                        .all(|c| c.leads[0] > 0.0 && c.leads[1] > 0.0 && c.harmonic_lead > 0.0);
+                    cases.push((wing, period, r, r_flow, leads_always, share));
                 }
                 leads.push(lead);
             }
@@ -370,7 +405,38 @@ fn ishihara_pitch_leads_and_is_sinusoidal_below_the_torsional_frequency() {
         }
     }
     // Every set has at least its stiffest hinge in the checked range.
+    let checked = cases.len();
     assert!(checked >= 4, "{checked} cases checked");
-    eprintln!("checked {checked} cases; less sinusoidal than {SINUSOIDAL}: {not_sinusoidal:?}");
-    assert_eq!(not_sinusoidal, NOT_SINUSOIDAL.to_vec());
+    eprintln!(
+        "\nagreement with Ishihara et al. 2009 (below the torsional frequency: advanced phase, approximately sinusoidal), f ≤ {WELL_BELOW} f_n,flow:"
+    );
+    eprintln!("| wing | T̃ | f/f_n,a | f/f_n,flow | leads in every cycle | share | agrees |");
+    eprintln!("|---|---|---|---|---|---|---|");
+    let (mut lead, mut sinusoidal, mut agree) = (0, 0, 0);
+    for (wing, period, r, r_flow, leads_always, share) in &cases {
+        let shaped = *share > SINUSOIDAL;
+        lead += usize::from(*leads_always);
+        sinusoidal += usize::from(shaped);
+        agree += usize::from(*leads_always && shaped);
+        eprintln!(
+            "| {wing} | {period} | {r} | {r_flow:.3} | {} | {share:.3} | {} |",
+            if *leads_always { "yes" } else { "**no**" },
+            if *leads_always && shaped {
+                "yes"
+            } else {
+                "**no**"
+            }
+        );
+    }
+    eprintln!(
+        "agree {agree} of {checked} (lead > 0 in every cycle: {lead}; share > {SINUSOIDAL}: {sinusoidal}); floors {ISHIHARA_AGREEMENT_FLOOR} and lead {ISHIHARA_LEAD_FLOOR}"
+    );
+    assert!(
+        agree >= ISHIHARA_AGREEMENT_FLOOR,
+        "agreement with Ishihara et al. fell to {agree} of {checked}, below the floor {ISHIHARA_AGREEMENT_FLOOR}"
+    );
+    assert!(
+        lead >= ISHIHARA_LEAD_FLOOR,
+        "the pitch leads in {lead} of {checked} cases, below the floor {ISHIHARA_LEAD_FLOOR}"
+    );
 }
