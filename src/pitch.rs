@@ -151,9 +151,33 @@ pub struct PassiveHinge {
     /// Angle from the stroke plane at which the stops hold the wing during
     /// translation, degrees: α ∈ [stop, 180° − stop] (`None`: no stops).
     pub stop_deg: Option<f64>,
-    /// Stiffness of the stops, N·m/rad (a stiff penalty,
-    /// `uvlm2d::passive::Stopper`).
+    /// Contact stiffness of the stops, N·m/rad: a physical property of the
+    /// stop (its bumper's compliance), not a penalty; with
+    /// [`PassiveHinge::stop_restitution`] it sets the contact law
+    /// (`uvlm2d::passive::Stopper::with_restitution`). Lift and mean power
+    /// converge as it grows (the rigid stop); the peak torque does not, it
+    /// grows with it (docs/validation.md, "Stop contact").
     pub stop_stiffness: f64,
+    /// Coefficient of restitution of the stops' contact, (0, 1]: the share
+    /// of its speed the wing keeps as it bounces off a stop.
+    #[serde(default = "default_restitution")]
+    pub stop_restitution: f64,
+}
+
+/// The stops' contact stiffness of [`PassiveHinge::membrane_wing`], N·m/rad:
+/// stiff enough that the mean lift and power are within 1 % of the rigid
+/// stop's (docs/validation.md, "Stop contact"), soft enough that an impact
+/// lasts several of the UVLM's time steps at the paper's resolution.
+pub const DEFAULT_STOP_STIFFNESS: f64 = 10.0;
+
+/// The stops' coefficient of restitution of
+/// [`PassiveHinge::membrane_wing`]: a stated assumption (no measurement of
+/// a flapping wing's stop is available here); docs/validation.md gives the
+/// results' sensitivity to it.
+pub const DEFAULT_STOP_RESTITUTION: f64 = 0.5;
+
+fn default_restitution() -> f64 {
+    DEFAULT_STOP_RESTITUTION
 }
 
 impl PassiveHinge {
@@ -161,8 +185,8 @@ impl PassiveHinge {
     /// membrane wing whose mass (`WingModel::wing_mass`) is spread evenly
     /// over the chord: inertia m c̄²/3 and static moment m c̄/2 about the
     /// leading edge (an upper bound: the real wing's spar sits on the
-    /// axis), no damping, no stops; the stop stiffness, when stops are
-    /// added, is 200 × `stiffness`.
+    /// axis), no damping, no stops; when stops are added, their contact
+    /// has [`DEFAULT_STOP_STIFFNESS`] and [`DEFAULT_STOP_RESTITUTION`].
     #[must_use]
     pub fn membrane_wing(wing: &wing_power::WingModel, stiffness: f64) -> Self {
         let m = wing.wing_mass();
@@ -174,7 +198,8 @@ impl PassiveHinge {
             static_moment: 0.5 * m * c,
             pivot: 0.0,
             stop_deg: None,
-            stop_stiffness: 200.0 * stiffness,
+            stop_stiffness: DEFAULT_STOP_STIFFNESS,
+            stop_restitution: DEFAULT_STOP_RESTITUTION,
         }
     }
 
@@ -182,6 +207,15 @@ impl PassiveHinge {
     #[must_use]
     pub fn with_stops(mut self, deg: f64) -> Self {
         self.stop_deg = Some(deg);
+        self
+    }
+
+    /// With the stops' contact stiffness (N·m/rad) and coefficient of
+    /// restitution.
+    #[must_use]
+    pub fn with_stop_contact(mut self, stiffness: f64, restitution: f64) -> Self {
+        self.stop_stiffness = stiffness;
+        self.stop_restitution = restitution;
         self
     }
 
@@ -229,6 +263,12 @@ impl PassiveHinge {
                     self.stop_stiffness,
                 );
             }
+            if uvlm2d::passive::Stopper::damping_ratio(self.stop_restitution).is_err() {
+                return bad(
+                    "the stop's coefficient of restitution must lie in (0.01, 1]",
+                    self.stop_restitution,
+                );
+            }
         }
         Ok(())
     }
@@ -264,7 +304,16 @@ impl PassiveHinge {
         if let Some(s) = self.stop_deg {
             let lo = s.to_radians();
             let k = self.stop_stiffness / scales.moment();
-            h = h.with_stop(Stopper::new(lo, std::f64::consts::PI - lo, k));
+            // The fluid's added inertia strikes the stop with the chord.
+            let inertia = h.inertia + uvlm2d::pitch_analysis::plate_added_inertia(self.pivot);
+            let stop = Stopper::with_restitution(
+                lo,
+                std::f64::consts::PI - lo,
+                k,
+                self.stop_restitution,
+                inertia,
+            )?;
+            h = h.with_stop(stop);
         }
         h.validate()?;
         Ok(h)

@@ -110,7 +110,12 @@ fn a_passive_wing_costs_the_drive_its_pitch_work_on_the_fluid() {
             b.fluid, b.stop, b.damper, b.stored, b.inertial, b.boundary
         );
         // The pitch must cost something here, else the balance is empty.
-        assert!(b.fluid > 0.05 && b.damper > 0.0, "fluid {} damper {}", b.fluid, b.damper);
+        assert!(
+            b.fluid > 0.05 && b.damper > 0.0,
+            "fluid {} damper {}",
+            b.fluid,
+            b.damper
+        );
         // The pitch's books: what the pivot's inertial moment puts in, the
         // fluid, stop and damper take or the pitch stores (the solver's
         // quadrature balances each step to its coupling tolerance).
@@ -152,7 +157,10 @@ fn a_prescribed_pitch_costs_the_drive_its_aerodynamic_work() {
         .sum::<f64>()
         / r.len() as f64;
     println!("prescribed: drive's pitch power {reported:.5}, ⟨−C_M,aero α̇⟩ {fluid:.5}");
-    assert!(fluid.abs() > 1e-3, "the check needs a pitch that works: {fluid}");
+    assert!(
+        fluid.abs() > 1e-3,
+        "the check needs a pitch that works: {fluid}"
+    );
     assert!(
         (reported - fluid).abs() < 0.02 * fluid.abs(),
         "{reported} vs {fluid}"
@@ -214,7 +222,9 @@ fn the_recovered_fraction_interpolates_the_means() {
         "{} vs {expected}",
         half.design_power()
     );
-    let full = mean(PowerMean::Regenerative { recovery: 1.0 }).0.design_power();
+    let full = mean(PowerMean::Regenerative { recovery: 1.0 })
+        .0
+        .design_power();
     let plain = mean(PowerMean::Plain).0.design_power();
     assert!((full - plain).abs() < 1e-12 * plain, "{full} vs {plain}");
     for bad in [-0.1, 1.5, f64::NAN] {

@@ -152,15 +152,120 @@ impl Stopper {
         self.damping = damping;
         self
     }
+    /// Limits `min < max` (radians) with a contact of stiffness
+    /// `stiffness` and coefficient of restitution `restitution` ∈ (0, 1]
+    /// for a chord of moment of inertia `inertia` about the pivot (include
+    /// the fluid's added inertia: it moves with the chord into the stop).
+    ///
+    /// The contact is this stop's own law, a linear spring and dashpot
+    /// that lets go when its moment reaches zero; its damping is
+    /// c̃_s = 2ζ√(k̃_s Ĩ) with the ratio ζ of [`Stopper::damping_ratio`],
+    /// so that a chord striking the stop in vacuo leaves it with
+    /// `restitution` times its speed, whatever the stiffness. The stiffness
+    /// then only sets how long an impact lasts (π√(Ĩ/k̃_s) for light
+    /// damping): the rigid stop is its large-stiffness limit.
+    ///
+    /// # Errors
+    /// [`UvlmError::InvalidParameter`] for a restitution outside (0, 1], a
+    /// non-positive stiffness or inertia.
+    pub fn with_restitution(
+        min: f64,
+        max: f64,
+        stiffness: f64,
+        restitution: f64,
+        inertia: f64,
+    ) -> Result<Self, UvlmError> {
+        finite_gt0("stop.stiffness", stiffness)?;
+        finite_gt0("stop inertia", inertia)?;
+        let zeta = Self::damping_ratio(restitution)?;
+        Ok(Self::new(min, max, stiffness).with_damping(2.0 * zeta * (stiffness * inertia).sqrt()))
+    }
+    /// The damping ratio ζ = c̃_s/(2√(k̃_s Ĩ)) of the contact whose
+    /// coefficient of restitution is `restitution` ∈ (0, 1] (the inverse
+    /// of [`Stopper::restitution`], by bisection to 1e-12).
+    ///
+    /// # Errors
+    /// [`UvlmError::InvalidParameter`] outside (0, 1], or below the
+    /// restitution of ζ = 50 (about 0.01: a stop more plastic than that
+    /// needs another contact law).
+    pub fn damping_ratio(restitution: f64) -> Result<f64, UvlmError> {
+        const ZETA_MAX: f64 = 50.0;
+        let e = restitution;
+        if !(e.is_finite() && e > 0.0 && e <= 1.0) || e < Self::restitution(ZETA_MAX) {
+            return Err(bad(
+                "stop.restitution",
+                e,
+                "must lie in (0, 1] and above the restitution of damping ratio 50 (~0.01)",
+            ));
+        }
+        // The restitution falls monotonically with ζ.
+        let (mut lo, mut hi) = (0.0, ZETA_MAX);
+        while hi - lo > 1e-12 {
+            let mid = 0.5 * (lo + hi);
+            if Self::restitution(mid) > e {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Ok(0.5 * (lo + hi))
+    }
+    /// The coefficient of restitution of this stop's contact law at
+    /// damping ratio `zeta` ≥ 0: the speed ratio with which a chord leaves
+    /// the stop, in vacuo, when the contact lets go (its moment
+    /// k̃_s δ + c̃_s δ̇ back to zero, before the penetration δ does).
+    ///
+    /// In the contact's own time √(Ĩ/k̃_s), δ'' + 2ζδ' + δ = 0 from δ = 0,
+    /// δ' = 1, solved in closed form (tested against a direct integration):
+    /// below ζ = 1 the contact lets go at ω_d t = θ = atan2(2ζω_d, 2ζ² − 1),
+    /// ω_d = √(1 − ζ²), with e = −e^{−ζθ/ω_d}(cos θ − ζ sin θ/ω_d); above
+    /// it, with the roots r₁,₂ = −ζ ± s, s = √(ζ² − 1), at
+    /// t = ln((1 + 2ζr₂)/(1 + 2ζr₁))/(2s).
+    #[must_use]
+    pub fn restitution(zeta: f64) -> f64 {
+        if zeta.is_nan() || zeta <= 0.0 {
+            return 1.0;
+        }
+        let z = zeta;
+        if (z - 1.0).abs() < 1e-6 {
+            // Critical damping, δ = t e^{−t}: the moment (2 − t)e^{−t}
+            // vanishes at t = 2, δ' = −e^{−2} (both forms' limit; within
+            // 1e-6 of ζ = 1 it is within 2e-7 of them).
+            (-2.0_f64).exp()
+        } else if z < 1.0 {
+            let wd = (1.0 - z * z).sqrt();
+            let theta = (2.0 * z * wd).atan2(2.0 * z * z - 1.0);
+            -(-z * theta / wd).exp() * (theta.cos() - z * theta.sin() / wd)
+        } else {
+            let sq = (z * z - 1.0).sqrt();
+            let (r1, r2) = (-z + sq, -z - sq);
+            let t = ((1.0 + 2.0 * z * r2) / (1.0 + 2.0 * z * r1)).ln() / (2.0 * sq);
+            -(r1 * (r1 * t).exp() - r2 * (r2 * t).exp()) / (2.0 * sq)
+        }
+    }
     /// The stop's moment at angle `alpha` and rate `rate`.
     #[must_use]
     pub fn moment(&self, alpha: f64, rate: f64) -> f64 {
+        self.moment_on(self.side(alpha), alpha, rate)
+    }
+    /// Which limit `alpha` lies beyond.
+    fn side(&self, alpha: f64) -> Side {
         if alpha > self.max {
-            (-self.stiffness * (alpha - self.max) - self.damping * rate).min(0.0)
+            Side::Upper
         } else if alpha < self.min {
-            (-self.stiffness * (alpha - self.min) - self.damping * rate).max(0.0)
+            Side::Lower
         } else {
-            0.0
+            Side::Free
+        }
+    }
+    /// The moment with the contact `side` given: continuous in the state
+    /// (the contact's on/off switch, where a dashpot's moment jumps, is
+    /// the caller's decision).
+    fn moment_on(&self, side: Side, alpha: f64, rate: f64) -> f64 {
+        match side {
+            Side::Upper => (-self.stiffness * (alpha - self.max) - self.damping * rate).min(0.0),
+            Side::Lower => (-self.stiffness * (alpha - self.min) - self.damping * rate).max(0.0),
+            Side::Free => 0.0,
         }
     }
     fn validate(&self) -> Result<(), UvlmError> {
@@ -173,6 +278,14 @@ impl Stopper {
         finite_gt0("stop.stiffness", self.stiffness)?;
         finite_ge0("stop.damping", self.damping)
     }
+}
+
+/// Which angle limit of a [`Stopper`] the chord is beyond.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Side {
+    Free,
+    Lower,
+    Upper,
 }
 
 /// The pitch hinge, non-dimensional (see the module docs for the scales and
@@ -244,9 +357,21 @@ impl Hinge {
         }
         Ok(())
     }
-    /// Moment of the stop (0 without one).
-    fn stop_moment(&self, alpha: f64, rate: f64) -> f64 {
-        self.stop.map_or(0.0, |s| s.moment(alpha, rate))
+    /// Moment of the stop (0 without one), with the contact `held` for the
+    /// step or (`None`) decided by `alpha`.
+    fn stop_moment(&self, alpha: f64, rate: f64, held: Option<Side>) -> f64 {
+        self.stop.map_or(0.0, |s| {
+            s.moment_on(held.unwrap_or_else(|| s.side(alpha)), alpha, rate)
+        })
+    }
+    /// The contact to hold through a step whose predicted end angle is
+    /// `alpha`: a damped stop's moment jumps by c̃_s α̇ as the chord meets
+    /// it, and a discontinuous residual need not have a root, so the
+    /// contact is decided at the predictor (as the leading-edge-suction
+    /// regime is) and switches between steps. An undamped stop's moment is
+    /// continuous; it is decided by each iterate, as before.
+    fn held_contact(&self, alpha: f64) -> Option<Side> {
+        self.stop.filter(|s| s.damping > 0.0).map(|s| s.side(alpha))
     }
 }
 
@@ -647,6 +772,8 @@ struct Structure<'a> {
     p: &'a PassiveConfig,
     ax: f64,
     az: f64,
+    /// The stop's contact held through the step ([`Hinge::held_contact`]).
+    contact: Option<Side>,
 }
 
 impl Structure<'_> {
@@ -659,7 +786,7 @@ impl Structure<'_> {
         let mut l = Loads {
             aero_qs,
             aero_unsteady,
-            stop: h.stop_moment(x.q[0], x.v[0]),
+            stop: h.stop_moment(x.q[0], x.v[0], self.contact),
             ..Loads::default()
         };
         l.elastic[0] = -h.stiffness * (x.q[0] - h.rest_angle);
@@ -785,6 +912,7 @@ pub fn solve_passive<K: Kinematics + ?Sized>(
         p: passive,
         ax: s0.du,
         az: az0,
+        contact: None,
     };
     let mut prev_loads = st0.loads(&x, [0.0; 2], [0.0; 2]);
     out.initial_kinetic_energy = kinetic(passive, &x);
@@ -812,15 +940,16 @@ pub fn solve_passive<K: Kinematics + ?Sized>(
         if !(base.is_finite() && az.is_finite()) {
             return Err(UvlmError::NonFiniteKinematics { t });
         }
-        let st = Structure {
-            p: passive,
-            ax: base.du,
-            az,
-        };
         let x0 = x;
         let l0 = prev_loads;
         // Predictor: linear extrapolation of the rates.
         let mut v: [f64; 2] = std::array::from_fn(|i| 2.0 * x0.v[i] - v_prev2[i]);
+        let st = Structure {
+            p: passive,
+            ax: base.du,
+            az,
+            contact: passive.hinge.held_contact(advance(&x0, v, dt).q[0]),
+        };
         let mut evals = 0u32;
         let mut state;
         let mut loads;
@@ -1024,7 +1153,12 @@ mod tests {
         let hinge = Hinge::new(1.0, 0.0).with_static_moment(m * x_cg);
         let p = PassiveConfig::new(hinge);
         for (alpha, ax, az) in [(0.3, 1.2, 0.0), (2.0, -0.4, 0.9), (-0.7, 0.0, -1.5)] {
-            let st = Structure { p: &p, ax, az };
+            let st = Structure {
+                p: &p,
+                ax,
+                az,
+                contact: None,
+            };
             let x = Dofs {
                 q: [alpha, 0.0],
                 v: [0.0; 2],
@@ -1041,6 +1175,7 @@ mod tests {
             p: &p,
             ax: 1.0,
             az: 0.0,
+            contact: None,
         };
         let x = Dofs {
             q: [0.2, 0.0],
@@ -1087,5 +1222,92 @@ mod tests {
         // Leaving fast: the damper would pull the chord back in; clipped.
         assert_eq!(s.moment(0.6, -1.0), 0.0);
         assert_eq!(s.moment(-0.6, 1.0), 0.0);
+    }
+
+    /// Restitution of the stop's contact by direct integration (classical
+    /// Runge–Kutta, 2·10⁴ steps per unit time), independent of the closed
+    /// forms: run until the contact's moment δ + 2ζδ' crosses zero.
+    fn integrated_restitution(zeta: f64) -> f64 {
+        let f = |d: f64, v: f64| (v, -d - 2.0 * zeta * v);
+        let h = 5e-5;
+        let (mut d, mut v) = (0.0_f64, 1.0_f64);
+        loop {
+            let (k1d, k1v) = f(d, v);
+            let (k2d, k2v) = f(d + 0.5 * h * k1d, v + 0.5 * h * k1v);
+            let (k3d, k3v) = f(d + 0.5 * h * k2d, v + 0.5 * h * k2v);
+            let (k4d, k4v) = f(d + h * k3d, v + h * k3v);
+            let nd = d + h / 6.0 * (k1d + 2.0 * k2d + 2.0 * k3d + k4d);
+            let nv = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
+            let (m0, m1) = (d + 2.0 * zeta * v, nd + 2.0 * zeta * nv);
+            if m0 > 0.0 && m1 <= 0.0 {
+                let s = m0 / (m0 - m1);
+                return -(v + s * (nv - v));
+            }
+            (d, v) = (nd, nv);
+        }
+    }
+
+    #[test]
+    fn the_stop_contact_restitution_matches_a_direct_integration() {
+        for zeta in [
+            1e-3, 0.05, 0.2, 0.5, 0.7071, 0.9, 0.999, 1.0, 1.2, 3.0, 10.0,
+        ] {
+            let (closed, direct) = (Stopper::restitution(zeta), integrated_restitution(zeta));
+            assert!(
+                (closed - direct).abs() < 1e-8,
+                "ζ {zeta}: closed {closed} vs direct {direct}"
+            );
+        }
+        // Undamped: elastic. Light damping: close to the free oscillator's
+        // exp(−πζ) (the contact lets go a little before δ returns to 0).
+        assert_eq!(Stopper::restitution(0.0), 1.0);
+        let z = 0.01;
+        assert!((Stopper::restitution(z) - (-std::f64::consts::PI * z).exp()).abs() < 2e-3);
+        for e in [0.05, 0.2, 0.5, 0.8, 0.99] {
+            let zeta = Stopper::damping_ratio(e).unwrap();
+            assert!((Stopper::restitution(zeta) - e).abs() < 1e-9, "e {e}");
+        }
+        // The damping follows from the restitution, whatever the stiffness.
+        let inertia = 1.3;
+        for k in [10.0, 1000.0] {
+            let s = Stopper::with_restitution(0.5, 2.5, k, 0.5, inertia).unwrap();
+            let zeta = s.damping / (2.0 * (k * inertia).sqrt());
+            assert!((Stopper::restitution(zeta) - 0.5).abs() < 1e-9);
+        }
+        for bad in [0.0, -0.1, 1.01, f64::NAN, 1e-6] {
+            assert!(Stopper::damping_ratio(bad).is_err(), "{bad}");
+        }
+        assert!(Stopper::with_restitution(0.5, 2.5, 0.0, 0.5, 1.0).is_err());
+        assert!(Stopper::with_restitution(0.5, 2.5, 1.0, 0.5, -1.0).is_err());
+    }
+
+    #[test]
+    fn a_heavy_chord_leaves_a_damped_stop_with_the_stated_restitution() {
+        // A chord a thousand times heavier than its added inertia, spinning
+        // towards the upper stop while it translates: the flow's moment is
+        // negligible, so the rebound must follow the contact law's
+        // restitution, held contact and all. The contact lasts π√(Ĩ/k̃) =
+        // π, 25 of the solver's steps.
+        let kin = crate::ImpulsiveStart::new(0.2);
+        let cfg = SolverConfig::default().with_panels(8).with_duration(8.0);
+        let inertia = 1000.0;
+        for e in [0.3, 0.7] {
+            let stop = Stopper::with_restitution(0.5, 2.0, inertia, e, inertia).unwrap();
+            let hinge = Hinge::new(inertia, 0.0).with_stop(stop);
+            let p = PassiveConfig::new(hinge).with_initial_pitch(1.5, 0.5);
+            let sol = solve_passive(&kin, &cfg, &p).unwrap();
+            let rate = &sol.pitch.alpha_dot;
+            let after = *rate.last().unwrap();
+            let before = rate[0];
+            assert!(
+                sol.pitch.c_m_stop.iter().any(|m| *m < 0.0),
+                "the chord must reach the stop"
+            );
+            let measured = -after / before;
+            assert!(
+                (measured - e).abs() < 0.02,
+                "restitution {e}: measured {measured}"
+            );
+        }
     }
 }

@@ -11,9 +11,7 @@ use thiserror::Error;
 pub enum WingPowerError {
     /// [`crate::PowerAccounting::Total`] needs the pitch's power, and the
     /// samples carry none ([`crate::CycleSamples::with_pitch_power`]).
-    #[error(
-        "the total power needs the pitch's power series, and the aerodynamic model gave none"
-    )]
+    #[error("the total power needs the pitch's power series, and the aerodynamic model gave none")]
     MissingPitchPower,
     /// A parameter that must be strictly positive and finite is not.
     #[error("{name} must be positive and finite, got {value}")]

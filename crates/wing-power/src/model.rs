@@ -65,9 +65,7 @@ impl PowerMean {
             // Exact, not through η: the two classic means keep their bits.
             Self::Plain => mean,
             Self::PositivePart => mean_positive,
-            Self::Regenerative { recovery } => {
-                mean_positive + recovery * (mean - mean_positive)
-            }
+            Self::Regenerative { recovery } => mean_positive + recovery * (mean - mean_positive),
         }
     }
 
@@ -170,7 +168,8 @@ impl CycleSummary {
     /// The mean power selected by [`CycleSummary::power_mean`], W.
     #[must_use]
     pub fn design_power(&self) -> f64 {
-        self.power_mean.of(self.mean_power, self.mean_positive_power)
+        self.power_mean
+            .of(self.mean_power, self.mean_positive_power)
     }
 
     /// Frequency-scaling constants `L̄ = c f²`, `P̄ = d f³`, `τ0 = e f²`.
