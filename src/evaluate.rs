@@ -96,6 +96,15 @@ fn check_accounting(config: &mut EvaluatorConfig) -> Result<(), FlapError> {
     Ok(())
 }
 
+/// Relative tolerance on the mean lift of a passive wing flown for a
+/// target lift ([`Evaluator::aero_for_lift`]): 0.1 % of lift is 0.05 % of
+/// frequency, and the final f² rescaling then moves the hinge's effective
+/// stiffness by 0.1 %.
+pub const LIFT_TOLERANCE: f64 = 1e-3;
+
+/// Most solves [`Evaluator::aero_for_lift`] spends beyond the first.
+pub const LIFT_ITERATIONS: usize = 8;
+
 /// Names of the six constraints, in the order of [`Constraints::values`].
 pub const CONSTRAINT_NAMES: [&str; 6] = ["link_ratio", "grashof", "qrr", "amplitude", "fti", "box"];
 
@@ -479,9 +488,78 @@ impl Evaluator {
 
     /// Lift, power and torque of a simulated cycle at the design frequency.
     pub fn aero(&self, cycle: &Cycle, phi0: f64) -> Result<Aero, FlapError> {
+        self.aero_at(cycle, phi0, self.config.frequency)
+    }
+
+    /// The aerodynamics of a simulated cycle flown for mean lift
+    /// `target_lift` (N), from its result `first` at the design frequency.
+    ///
+    /// With a prescribed pitch that is `first` itself: the caller rescales
+    /// it by L̄ ∝ f², P̄ ∝ f³ (the non-dimensional solution does not depend
+    /// on the frequency but through the Reynolds number, which the paper's
+    /// scaling neglects). A passive hinge's physical stiffness does not
+    /// scale so (its non-dimensional stiffness falls as 1/f²): the wing is
+    /// solved again at the frequency that gives the target lift with the
+    /// same hinge in N·m/rad, found by a secant iteration on log L̄ against
+    /// log f (started from L̄ ∝ f²) to within [`LIFT_TOLERANCE`]; the
+    /// caller's rescaling of the result is then a correction below 0.1 %.
+    ///
+    /// # Errors
+    /// [`FlapError::Evaluation`] for a non-positive or non-finite lift, or
+    /// when no frequency within [`LIFT_ITERATIONS`] solves gives the lift;
+    /// the solvers' errors.
+    pub fn aero_for_lift(
+        &self,
+        cycle: &Cycle,
+        phi0: f64,
+        target_lift: f64,
+        first: Aero,
+    ) -> Result<Aero, FlapError> {
+        if self.config.pitch_model.is_prescribed() {
+            return Ok(first);
+        }
+        let lift = |a: &Aero| {
+            let l = a.summary.mean_lift;
+            if l.is_finite() && l > 0.0 {
+                Ok(l)
+            } else {
+                Err(FlapError::Evaluation(format!(
+                    "a passive wing that makes no lift ({l} N) cannot be flown for {target_lift} N"
+                )))
+            }
+        };
+        let (mut f, mut a) = (self.config.frequency, first);
+        let mut l = lift(&a)?;
+        let mut slope = 2.0;
+        for _ in 0..LIFT_ITERATIONS {
+            if (l / target_lift - 1.0).abs() <= LIFT_TOLERANCE {
+                return Ok(a);
+            }
+            let f_next = f * (target_lift / l).powf(1.0 / slope);
+            let next = self.aero_at(cycle, phi0, f_next)?;
+            let l_next = lift(&next)?;
+            // The local exponent of L̄ ∝ f^p, kept to a physical range: a
+            // passive wing's lift grows faster than f² where a stiffer
+            // effective hinge pitches it less.
+            let p = (l_next / l).ln() / (f_next / f).ln();
+            if p.is_finite() {
+                slope = p.clamp(0.5, 6.0);
+            }
+            (f, a, l) = (f_next, next, l_next);
+        }
+        if (l / target_lift - 1.0).abs() <= LIFT_TOLERANCE {
+            return Ok(a);
+        }
+        Err(FlapError::Evaluation(format!(
+            "no frequency found that flies the passive wing at {target_lift} N within {LIFT_ITERATIONS} solves (last {f:.3} Hz: {l} N)"
+        )))
+    }
+
+    /// Lift, power and torque of a simulated cycle at `frequency` (Hz).
+    pub fn aero_at(&self, cycle: &Cycle, phi0: f64, frequency: f64) -> Result<Aero, FlapError> {
         let c = &self.config;
         let kin = self.hover_kinematics(cycle, phi0)?;
-        let flapping = Flapping::new(phi0, c.frequency)?;
+        let flapping = Flapping::new(phi0, frequency)?;
         let history = match &c.aero {
             AeroModel::Uvlm(cfg) => {
                 let re = c.wing.reynolds_number(flapping)?;

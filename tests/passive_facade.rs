@@ -304,3 +304,59 @@ fn the_stop_angle_can_be_a_design_variable_with_the_stiffness() {
     }
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn a_passive_design_flies_its_own_hinge_at_the_target_lift() {
+    // The physical hinge flies: flown for 120 gf, the passive wing is
+    // solved at the frequency that gives that lift with its stiffness in
+    // N·m/rad, not rescaled from 15 Hz by f² (which would stiffen the hinge
+    // as f²).
+    use flapmech::wing_power::units;
+    let wing = flapmech::wing_power::WingModel::paper();
+    let hinge = PassiveHinge::membrane_wing(&wing, 0.05).with_stops(40.0);
+    let c = config(PitchModel::Passive(hinge));
+    let b = Baseline::shipped(Topology::D);
+    let ev = Evaluator::new(Topology::D, c.clone()).unwrap();
+    let (cycle, k) = ev.kinematics(&b.layout).unwrap();
+    let at15 = ev.aero(&cycle, k.phi0).unwrap();
+    let target = units::gram_force_to_newtons(120.0);
+    let flown = ev
+        .aero_for_lift(&cycle, k.phi0, target, at15.clone())
+        .unwrap();
+    let f_star = flown.summary.flapping.frequency;
+    let scaled = at15.summary.at_lift(target).unwrap();
+    println!(
+        "15 Hz: L̄ {:.4} N; flown: {f_star:.3} Hz, L̄ {:.4} N, P̄ {:.3} W; f²-rescaled: {:.3} Hz, P̄ {:.3} W",
+        at15.summary.mean_lift,
+        flown.summary.mean_lift,
+        flown.summary.mean_power,
+        scaled.frequency,
+        scaled.mean_power
+    );
+    assert!((flown.summary.mean_lift / target - 1.0).abs() <= flapmech::evaluate::LIFT_TOLERANCE);
+    // A fresh evaluator designed for f* with the same hinge in N·m/rad
+    // gives the same wing: the flown result is that hinge's.
+    let mut at = c;
+    at.frequency = f_star;
+    let again = Evaluator::new(Topology::D, at)
+        .unwrap()
+        .aero(&cycle, k.phi0)
+        .unwrap();
+    assert_eq!(again.summary.mean_lift, flown.summary.mean_lift);
+    assert_eq!(again.summary.mean_power, flown.summary.mean_power);
+    // And it is not the f²-rescaled wing (whose hinge would be 15²/f*²
+    // times as stiff relative to the flow): the frequencies differ.
+    assert!(
+        (scaled.frequency / f_star - 1.0).abs() > 5e-3,
+        "{} vs {f_star}",
+        scaled.frequency
+    );
+    // A prescribed pitch keeps the design-frequency result.
+    let pe = Evaluator::new(Topology::D, config(PitchModel::Prescribed)).unwrap();
+    let p15 = pe.aero(&cycle, k.phi0).unwrap();
+    assert_eq!(
+        pe.aero_for_lift(&cycle, k.phi0, target, p15.clone())
+            .unwrap(),
+        p15
+    );
+}

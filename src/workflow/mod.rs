@@ -34,7 +34,9 @@ use wing_power::units;
 
 use crate::baseline::Baseline;
 use crate::error::FlapError;
-use crate::evaluate::{AeroModel, CONSTRAINT_NAMES, DesignEvaluation, Evaluator, EvaluatorConfig};
+use crate::evaluate::{
+    Aero, AeroModel, CONSTRAINT_NAMES, DesignEvaluation, Evaluator, EvaluatorConfig,
+};
 use crate::output::{Fingerprint, RunDir, Table, csv_float};
 use crate::pitch::PitchModel;
 use crate::progress::{ProgressMode, Stage};
@@ -231,10 +233,32 @@ impl DesignRecord {
     }
 }
 
+/// The aerodynamics of design `x` flown for `target_lift`
+/// ([`Evaluator::aero_for_lift`]): `None` with a prescribed pitch (the
+/// design-frequency result rescales), else the passive wing solved at its
+/// own frequency; a failure is kept as the design's aerodynamic error.
+fn flown(
+    evaluator: &Evaluator,
+    x: &[f64],
+    d: &DesignEvaluation,
+    target_lift: f64,
+) -> Result<Option<Aero>, String> {
+    if evaluator.config().pitch_model.is_prescribed() {
+        return Ok(None);
+    }
+    let Some(a) = &d.aero else { return Ok(None) };
+    let e = evaluator.for_design(x).map_err(|e| e.to_string())?;
+    let (cycle, k) = e.kinematics(&d.layout).map_err(|e| e.to_string())?;
+    e.aero_for_lift(&cycle, k.phi0, target_lift, a.clone())
+        .map(Some)
+        .map_err(|e| e.to_string())
+}
+
 fn record(
     index: Option<usize>,
     x: Vec<f64>,
     d: &DesignEvaluation,
+    flown: Result<Option<Aero>, String>,
     target_lift: f64,
     reference: Option<&Reference>,
 ) -> DesignRecord {
@@ -277,6 +301,15 @@ fn record(
     r.power_w = s.design_power();
     r.peak_torque_nm = s.peak_input_torque;
     r.history = Some(a.history.clone());
+    let flown = match flown {
+        Ok(f) => f,
+        Err(e) => {
+            r.aero_error = Some(format!("cannot fly it for the target lift: {e}"));
+            return r;
+        }
+    };
+    // A passive wing's target values come from its own frequency.
+    let s = flown.as_ref().map_or(s, |f| &f.summary);
     match s.at_lift(target_lift) {
         Ok(op) => {
             let b = op.in_builder_units();
@@ -621,7 +654,8 @@ pub fn run_space(
         None => {
             let d = evaluator.evaluate_layout_lenient(baseline_layout)?;
             let x = with_pitch(&space.design_from_layout(baseline_layout));
-            let r = record(None, x, &d, target_lift, None);
+            let f = flown(&evaluator, &x, &d, target_lift);
+            let r = record(None, x, &d, f, target_lift, None);
             dir.write_json("baseline.json", &r)?;
             dir.write_table(
                 "baseline.csv",
@@ -795,10 +829,15 @@ pub fn run_space(
             if multi.is_some() {
                 kept = full_fidelity_front(kept, config.pareto_size);
             }
+            // In parallel: a passive wing is solved again at its own
+            // frequency (order-preserving, so deterministic).
             let recs: Vec<DesignRecord> = kept
-                .into_iter()
+                .into_par_iter()
                 .enumerate()
-                .map(|(i, (x, d))| record(Some(i), x, &d, target_lift, Some(&reference)))
+                .map(|(i, (x, d))| {
+                    let f = flown(&evaluator, &x, &d, target_lift);
+                    record(Some(i), x, &d, f, target_lift, Some(&reference))
+                })
                 .collect();
             dir.write_json("pareto.json", &recs)?;
             dir.write_table("pareto.csv", &design_table(&names, &recs))?;

@@ -209,7 +209,14 @@ fn study(
                 Some(c) => c.apply(&a.summary),
                 None => a.summary,
             };
-            let Ok(op) = summary.at_lift(r.target_lift) else {
+            // A passive wing flies at its own frequency (the design
+            // frequency's result is the iteration's first solve).
+            let flown = match evaluator.aero_for_lift(&cycle, k.phi0, r.target_lift, a) {
+                Ok(f) if !evaluator.config().pitch_model.is_prescribed() => f.summary,
+                Ok(_) => summary,
+                Err(_) => return out,
+            };
+            let Ok(op) = flown.at_lift(r.target_lift) else {
                 return out;
             };
             let saving = 100.0 * (1.0 - op.mean_power / r.power);
