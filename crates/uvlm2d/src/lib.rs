@@ -118,8 +118,8 @@ pub use config::{LeadingEdge, SolverConfig, TeVortexPlacement, WakeLimit, WakeMo
 pub use error::UvlmError;
 pub use kinematics::{
     ConstantPitch, FruitFlyPitch, HarmonicPlungePitch, Hover, ImpulsiveStart, KinematicState,
-    Kinematics, PeriodicSpline, PitchProfile, PitchRamp, PitchRotation, SampledSweep, Shifted,
-    SinusoidalSweep, SweepProfile,
+    Kinematics, PeriodicSpline, PitchProfile, PitchRamp, PitchRotation, RotationPitch,
+    SampledSweep, Shifted, SinusoidalSweep, SweepProfile,
 };
 pub use output::{CycleMeans, CycleView, History, Solution, WakeSnapshot};
 pub use passive::solve_passive;

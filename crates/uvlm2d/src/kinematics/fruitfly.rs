@@ -67,6 +67,14 @@ pub struct FruitFlyPitch {
     advance: f64,
     up: f64,
     stretch: f64,
+    /// Factor on the digitized feathering angle (whose mid-stroke value is
+    /// 40°): [`SCALE`] for the robofly's 50°, i.e. α = 40° in translation.
+    #[serde(default = "robofly_scale")]
+    scale: f64,
+}
+
+fn robofly_scale() -> f64 {
+    SCALE
 }
 
 impl FruitFlyPitch {
@@ -77,7 +85,27 @@ impl FruitFlyPitch {
             advance: rotation.advance(),
             up: 0.0,
             stretch: 0.0,
+            scale: SCALE,
         }
+    }
+
+    /// The same profile scaled about 90° so that its translational chord
+    /// angle is `midstroke` (radians, in (0, π/2)) instead of 40°: the
+    /// feathering angle ψ = 90° − α is multiplied by (90° − α_m)/50°, so
+    /// the flip keeps its timing and shape and only its amplitude changes.
+    ///
+    /// # Errors
+    /// [`UvlmError::InvalidParameter`] outside (0, π/2).
+    pub fn with_midstroke(mut self, midstroke: f64) -> Result<Self, UvlmError> {
+        if !(midstroke.is_finite() && midstroke > 0.0 && midstroke < FRAC_PI_2) {
+            return Err(UvlmError::InvalidParameter {
+                name: "midstroke",
+                value: midstroke,
+                reason: "must lie in (0, π/2)",
+            });
+        }
+        self.scale = SCALE * (FRAC_PI_2 - midstroke) / (50f64.to_radians());
+        Ok(self)
     }
 
     /// Profile whose flips are tied to the reversal fractions `up` (Ω̃ turns
@@ -104,12 +132,13 @@ impl FruitFlyPitch {
             advance: rotation.advance(),
             up,
             stretch,
+            scale: SCALE,
         })
     }
 
     /// Feathering angle ψ (radians) and dψ/dq at phase `q` of the digitized
     /// profile.
-    fn psi(q: f64) -> (f64, f64) {
+    fn psi(scale: f64, q: f64) -> (f64, f64) {
         let mut v = 0.0;
         let mut d = 0.0;
         for (i, b) in B.iter().enumerate() {
@@ -119,7 +148,7 @@ impl FruitFlyPitch {
             d += b * TAU * n * c;
         }
         let deg = PI / 180.0;
-        (SCALE * v * deg, SCALE * d * deg)
+        (scale * v * deg, scale * d * deg)
     }
 }
 
@@ -129,7 +158,7 @@ impl PitchProfile for FruitFlyPitch {
         let (sn, cs) = (TAU * s).sin_cos();
         let q = s + self.stretch * (1.0 - cs);
         let dq = 1.0 + self.stretch * TAU * sn;
-        let (psi, dpsi) = Self::psi(q + self.advance);
+        let (psi, dpsi) = Self::psi(self.scale, q + self.advance);
         (FRAC_PI_2 - psi, -dpsi * dq)
     }
 }
@@ -165,6 +194,26 @@ mod tests {
             let fd = (p.pitch(ph + h).0 - p.pitch(ph - h).0) / (2.0 * h);
             assert!((fd - p.pitch(ph).1).abs() < 1e-5 * (1.0 + fd.abs()));
         }
+    }
+
+    #[test]
+    fn the_profile_scales_about_ninety_degrees() {
+        let p = FruitFlyPitch::new(PitchRotation::Symmetric)
+            .with_midstroke(24f64.to_radians())
+            .unwrap();
+        let (a, _) = p.pitch(0.25);
+        assert!((a.to_degrees() - 24.0).abs() < 0.08, "{}", a.to_degrees());
+        assert!((p.pitch(0.0).0.to_degrees() - 90.0).abs() < 1e-9);
+        let plain = FruitFlyPitch::new(PitchRotation::Symmetric);
+        // ψ is scaled by (90 − 24)/50 throughout.
+        for ph in [0.05, 0.13, 0.61] {
+            let (psi, psi0) = (
+                90.0 - p.pitch(ph).0.to_degrees(),
+                90.0 - plain.pitch(ph).0.to_degrees(),
+            );
+            assert!((psi - psi0 * 66.0 / 50.0).abs() < 1e-9);
+        }
+        assert!(plain.with_midstroke(0.0).is_err());
     }
 
     #[test]

@@ -14,6 +14,7 @@ mod harmonic;
 mod hover;
 mod impulsive;
 mod ramp;
+mod rotation;
 mod spline;
 
 use serde::{Deserialize, Serialize};
@@ -23,6 +24,7 @@ pub use harmonic::HarmonicPlungePitch;
 pub use hover::{ConstantPitch, Hover, PitchProfile, SampledSweep, SinusoidalSweep, SweepProfile};
 pub use impulsive::ImpulsiveStart;
 pub use ramp::PitchRamp;
+pub use rotation::RotationPitch;
 pub use spline::PeriodicSpline;
 
 /// State of the chord at one instant, all in the inertial frame.
