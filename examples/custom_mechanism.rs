@@ -12,7 +12,7 @@ use flapmech::FlapError;
 use flapmech::cli::{Command, RunArgs};
 use flapmech::custom::CustomTopology;
 use flapmech::output::RunDir;
-use flapmech::report::{markdown, write_report};
+use flapmech::report::write_report;
 use flapmech::workflow::run_space;
 
 fn main() -> std::process::ExitCode {
@@ -45,8 +45,8 @@ fn run(args: RunArgs) -> Result<(), FlapError> {
         &config,
         &dir,
     )?;
-    write_report(&dir, &r)?;
-    println!("{}", markdown(&r));
+    // The report as written, with the figures it drew.
+    println!("{}", write_report(&dir, &r)?);
     println!("results in {}", dir.path().display());
     Ok(())
 }

@@ -171,8 +171,29 @@ fn parse_pitch(text: &str) -> Result<Option<f64>, FlapError> {
                     "the hinge stiffness must be > 0 N·m/rad, got {v}"
                 )));
             }
+            // The wing this command line hinges, at the design frequency.
+            if let crate::pitch::PitchModel::Passive(h) = pitch_model(Some(k)) {
+                h.check_stiffness_range(crate::evaluate::DESIGN_FREQUENCY_HZ)
+                    .map_err(|e| match e {
+                        FlapError::Config(m) => FlapError::Usage(format!("--pitch {text}: {m}")),
+                        other => other,
+                    })?;
+            }
             Ok(Some(k))
         }
+    }
+}
+
+/// The hinge stiffnesses `--pitch passive=<stiffness>` accepts, N·m/rad:
+/// [`crate::pitch::PassiveHinge::stiffness_range`] of the command line's
+/// wing ([`pitch_model`]) at the design frequency.
+pub fn hinge_stiffness_range() -> (f64, f64) {
+    match pitch_model(Some(DEFAULT_HINGE_STIFFNESS)) {
+        crate::pitch::PitchModel::Passive(h) => {
+            h.stiffness_range(crate::evaluate::DESIGN_FREQUENCY_HZ)
+        }
+        // `pitch_model` of a stiffness is passive.
+        _ => (f64::NAN, f64::NAN),
     }
 }
 
@@ -406,8 +427,13 @@ impl Command {
                 ]
                 .map(String::from),
             );
+            let (lo, hi) = hinge_stiffness_range();
+            // The accepted range, so that a refused value is no surprise.
             lines.push(format!(
-                "                (default stiffness {DEFAULT_HINGE_STIFFNESS} N·m/rad)"
+                "                (default stiffness {DEFAULT_HINGE_STIFFNESS} N·m/rad; accepted from {lo:.1e} to"
+            ));
+            lines.push(format!(
+                "                {hi:.1e}: a hinge, neither a free pivot nor a rigid wing)"
             ));
             lines.extend(
                 [
@@ -496,7 +522,7 @@ impl Command {
         let out_given = out.is_some();
         let tag = run_tag(aero, &fidelity, passive_stiffness, None, seed);
         let out = out.unwrap_or_else(|| self.default_out(file.as_deref(), quick, tag));
-        Ok(Parsed::Run(RunArgs {
+        let args = RunArgs {
             out,
             quick,
             fresh,
@@ -507,7 +533,14 @@ impl Command {
             out_given,
             seed,
             passive_stiffness,
-        }))
+        };
+        // Choices that no run can use together (a passive pitch with the
+        // quasi-steady or 3-D model) are refused here, before an example
+        // makes its output directory.
+        if self.aero {
+            args.workflow_config().validate()?;
+        }
+        Ok(Parsed::Run(args))
     }
 
     fn default_out(
@@ -564,11 +597,13 @@ pub fn run_topology_example(
 ) -> ExitCode {
     Command::new(name, about).main(|args| {
         let config = args.workflow_config();
+        // Before the directory exists (`parse` checked it too).
+        config.validate()?;
         let dir = crate::output::RunDir::create(&args.out)?.fresh(args.fresh);
         let start = std::time::Instant::now();
         let result = crate::workflow::run(topology, &config, &dir)?;
-        crate::report::write_report(&dir, &result)?;
-        println!("{}", crate::report::markdown(&result));
+        // The report as written, figures listed as they were drawn.
+        println!("{}", crate::report::write_report(&dir, &result)?);
         println!(
             "finished in {:.1} s; results in {}",
             start.elapsed().as_secs_f64(),
@@ -811,6 +846,8 @@ mod tests {
             "passive=-1",
             "passive=x",
             "passive=inf",
+            "passive=1e30",
+            "passive=1e-9",
         ] {
             assert!(
                 matches!(c.parse(["--pitch", bad]), Err(FlapError::Usage(_))),
@@ -818,6 +855,13 @@ mod tests {
             );
         }
         assert!(c.usage().contains("--pitch P"));
+        let (lo, hi) = hinge_stiffness_range();
+        assert!(
+            c.usage().contains(&format!("from {lo:.1e} to"))
+                && c.usage().contains(&format!("{hi:.1e}: a hinge")),
+            "{}",
+            c.usage()
+        );
         assert!(
             Command::new("rb", "x")
                 .without_aero()

@@ -70,6 +70,40 @@ const STIFFNESS_NEEDS_PASSIVE: &str =
     "the hinge stiffness and stop angle are design variables only with a passive pitch";
 const STOP_NEEDS_STOPS: &str =
     "the stop angle is a design variable only with a passive hinge that has stops";
+const PASSIVE_NEEDS_UVLM: &str = "a passive pitch is integrated by the 2-D UVLM only (--aero suction or shedding); the quasi-steady and 3-D models have no pitch dynamics";
+
+/// Refuses a pitch that `aero` cannot integrate, or a passive hinge (and
+/// its stiffness variable's bounds) outside the physical range of
+/// [`crate::pitch::HINGE_FREQUENCY_RATIO`] at flapping frequency
+/// `frequency` (Hz): checked when an evaluator is made, so that a run
+/// stops before its first file rather than failing design by design.
+///
+/// # Errors
+/// [`FlapError::Config`] saying what is wrong.
+pub fn check_pitch(
+    aero: &AeroModel,
+    pitch: &PitchModel,
+    stiffness: Option<&StiffnessVariable>,
+    frequency: f64,
+) -> Result<(), FlapError> {
+    let PitchModel::Passive(h) = pitch else {
+        return Ok(());
+    };
+    if !matches!(aero, AeroModel::Uvlm(_)) {
+        return Err(FlapError::Config(PASSIVE_NEEDS_UVLM.into()));
+    }
+    h.validate()?;
+    h.check_stiffness_range(frequency)?;
+    if let Some(v) = stiffness {
+        v.check_range(h, frequency)?;
+    }
+    Ok(())
+}
+
+/// The design frequency of the paper, Hz: the frequency of every
+/// evaluation before the rescaling to the target lift.
+pub const DESIGN_FREQUENCY_HZ: f64 = 15.0;
+
 /// Name of the hinge-stiffness design entry (log10 of N·m/rad).
 pub const HINGE_STIFFNESS_NAME: &str = "log10_hinge_stiffness";
 /// Name of the stop-angle design entry (degrees from the stroke plane).
@@ -130,7 +164,7 @@ impl EvaluatorConfig {
     pub fn with_r_max(r_max: f64, region: Vec<P2>) -> Self {
         Self {
             sim: SimOptions::default(),
-            frequency: 15.0,
+            frequency: DESIGN_FREQUENCY_HZ,
             phi_min: PHI_MIN_DEG.to_radians(),
             fti_min: 0.65,
             qrr_band: 0.01,
@@ -272,6 +306,12 @@ impl Evaluator {
                 return Err(FlapError::Config(STOP_NEEDS_STOPS.into()));
             }
         }
+        check_pitch(
+            &config.aero,
+            &config.pitch_model,
+            config.pitch_design.as_ref(),
+            config.frequency,
+        )?;
         Ok(Self { space, config })
     }
 

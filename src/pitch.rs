@@ -270,3 +270,101 @@ impl PassiveHinge {
         Ok(h)
     }
 }
+
+/// The range of a passive hinge's natural frequency in vacuo, √(k/I)/2π,
+/// in multiples of the flapping frequency, outside which a stiffness is
+/// refused (docs/conventions.md, "Passive pitch in the facade").
+///
+/// The ratio r = f_n/f compares the spring's moment kΔα with the wing's own
+/// inertial moment I(2πf)²Δα over a cycle; for the paper's membrane wing
+/// on the D baseline I(2πf)² is 0.28 of the aerodynamic moment unit
+/// ½ρU²c̄²R, so r² also measures the spring against the air, within a
+/// factor of four. Above r = 100 the spring outweighs both by 10⁴: the wing is a rigid
+/// plate held across the stroke (α = 90° within 0.1°, C̄_L below 0.004 for
+/// the D baseline, and a solve that goes non-finite for larger values such
+/// as 10³⁰ N·m/rad). Below r = 0.01 it holds 10⁻⁴ of them: the hinge is a
+/// free pivot, and with the stops' stiffness tied to the hinge's (200 k)
+/// the wing tumbles through its stops. The stiffness matters between
+/// r ≈ 0.1 and r ≈ 10 (the D baseline's scan in the conventions); the range
+/// leaves a decade either side, so that it refuses slips of units or
+/// exponents, not designs.
+pub const HINGE_FREQUENCY_RATIO: (f64, f64) = (1e-2, 1e2);
+
+impl PassiveHinge {
+    /// The hinge's natural frequency in vacuo √(k/I)/2π, Hz: the spring
+    /// against the wing's own pitch inertia, without the air's added
+    /// inertia (a property of the hinge alone, known before any solve).
+    pub fn natural_frequency_hz(&self) -> f64 {
+        (self.stiffness / self.inertia).sqrt() / std::f64::consts::TAU
+    }
+
+    /// The stiffnesses this hinge's inertia allows at flapping frequency
+    /// `frequency` (Hz), N·m/rad: I (2π r f)² at the two ends r of
+    /// [`HINGE_FREQUENCY_RATIO`].
+    pub fn stiffness_range(&self, frequency: f64) -> (f64, f64) {
+        let k = |r: f64| self.inertia * (std::f64::consts::TAU * r * frequency).powi(2);
+        (k(HINGE_FREQUENCY_RATIO.0), k(HINGE_FREQUENCY_RATIO.1))
+    }
+
+    /// Checks that the stiffness lies in
+    /// [`PassiveHinge::stiffness_range`] at flapping frequency `frequency`.
+    ///
+    /// # Errors
+    /// [`FlapError::Config`] for a stiffness outside the range (saying
+    /// what the range is and why), or a non-positive inertia or frequency.
+    pub fn check_stiffness_range(&self, frequency: f64) -> Result<(), FlapError> {
+        self.check_stiffness(self.stiffness, frequency)
+    }
+
+    /// Checks stiffness `k` (N·m/rad) on this hinge's inertia.
+    fn check_stiffness(&self, k: f64, frequency: f64) -> Result<(), FlapError> {
+        if !(self.inertia.is_finite() && self.inertia > 0.0) {
+            return Err(FlapError::Config(format!(
+                "passive hinge: the pitch inertia must be > 0 kg·m² (got {})",
+                self.inertia
+            )));
+        }
+        if !(frequency.is_finite() && frequency > 0.0) {
+            return Err(FlapError::Config(format!(
+                "passive hinge: the flapping frequency must be > 0 Hz (got {frequency})"
+            )));
+        }
+        let (lo, hi) = self.stiffness_range(frequency);
+        // Written so that NaN fails too.
+        if k >= lo && k <= hi {
+            return Ok(());
+        }
+        let (r_lo, r_hi) = HINGE_FREQUENCY_RATIO;
+        let f_n = (k / self.inertia).sqrt() / std::f64::consts::TAU;
+        Err(FlapError::Config(format!(
+            "passive hinge: the stiffness {k:e} N·m/rad is outside the physical range \
+             {lo:.2e} to {hi:.2e} N·m/rad of this wing at {frequency} Hz: its natural \
+             frequency in vacuo √(k/I)/2π (I = {:.3e} kg·m²) would be {f_n:.3e} Hz, \
+             {:.2e} times the flapping frequency, where {r_lo}–{r_hi} times makes a \
+             hinge (below, a free pivot; above, a rigid wing held across the stroke \
+             that makes no lift); see docs/conventions.md",
+            self.inertia,
+            f_n / frequency,
+        )))
+    }
+}
+
+impl StiffnessVariable {
+    /// Checks that both bounds lie in `hinge`'s
+    /// [`PassiveHinge::stiffness_range`] at flapping frequency `frequency`
+    /// (the variable changes only the stiffness of `hinge`).
+    ///
+    /// # Errors
+    /// As [`StiffnessVariable::validate`], and [`FlapError::Config`] for a
+    /// bound outside the range.
+    pub fn check_range(&self, hinge: &PassiveHinge, frequency: f64) -> Result<(), FlapError> {
+        self.validate()?;
+        for k in [self.min, self.max] {
+            hinge.check_stiffness(k, frequency).map_err(|e| match e {
+                FlapError::Config(m) => FlapError::Config(format!("hinge stiffness bounds: {m}")),
+                other => other,
+            })?;
+        }
+        Ok(())
+    }
+}

@@ -26,9 +26,11 @@ fn phase_series(
 
 /// Draws one x–y figure, or none (removing a stale one) when no series has
 /// a finite point: a run without aerodynamic results still gets its report.
+/// Adds the figure's name to `written` when it drew it.
 fn figure(
     dir: &RunDir,
-    name: &str,
+    written: &mut Vec<&'static str>,
+    name: &'static str,
     title: &str,
     x_label: &str,
     y_label: &str,
@@ -39,6 +41,7 @@ fn figure(
         let _ = std::fs::remove_file(&path);
         return Ok(());
     }
+    written.push(name);
     // Tolerance samples can land far from the rest (a near-singular sample
     // needs many times the power): robust axes keep the bulk of a scatter
     // readable. Time histories keep every peak.
@@ -49,8 +52,11 @@ fn figure(
     xy_plot_with(&path, title, x_label, y_label, series, range)
 }
 
-/// Writes every figure and `report.md` of `r` into `dir`.
-pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
+/// Writes every figure and `report.md` of `r` into `dir`, and returns the
+/// report's text ([`markdown`] and the figures it drew: a figure without
+/// data is not drawn, so not listed).
+pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<String, FlapError> {
+    let mut written: Vec<&'static str> = Vec::new();
     let t = &r.label;
     let sel = r.selected.and_then(|i| r.pareto.get(i));
     // Pareto front with the baseline and the selected design.
@@ -90,6 +96,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     if !r.pareto.is_empty() || r.baseline.power_w.is_finite() {
         figure(
             dir,
+            &mut written,
             "pareto_front.svg",
             &format!("{}: mean lift vs mean power per wing", r.title),
             "mean power P (W)",
@@ -107,6 +114,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     {
         figure(
             dir,
+            &mut written,
             "tolerance_cloud.svg",
             &format!(
                 "{}: selected design, ±{} mm samples at 15 Hz",
@@ -142,6 +150,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
         }
         figure(
             dir,
+            &mut written,
             "saving_vs_torque.svg",
             &format!("{t}: at {} gf per wing", r.config.target_lift_gf),
             "power saving vs baseline (%)",
@@ -150,6 +159,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
         )?;
         figure(
             dir,
+            &mut written,
             "singularity.svg",
             &format!(
                 "{t}: singular share in ±{} mm",
@@ -211,6 +221,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     }
     figure(
         dir,
+        &mut written,
         "sweep_profiles.svg",
         &format!("{t}: sweep velocity and pitch"),
         "t / T",
@@ -219,6 +230,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
     )?;
     figure(
         dir,
+        &mut written,
         "lift_coefficient.svg",
         &format!("{t}: lift coefficient"),
         "t / T",
@@ -258,6 +270,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
         &drawings,
         None,
     )?;
+    written.push("mechanisms.svg");
     // Tolerance histograms of the selected design.
     if let Some(tr) = r
         .selected
@@ -282,10 +295,21 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<(), FlapError> {
                 15,
                 Some((crate::evaluate::PHI_MIN_DEG, "φ_min")),
             )?;
+            written.extend(["tolerance_fti.svg", "tolerance_phi0.svg"]);
         }
     }
-    dir.write_text("report.md", &markdown(r))?;
-    Ok(())
+    let mut text = markdown(r);
+    let _ = writeln!(
+        text,
+        "\nFigures: {}.",
+        if written.is_empty() {
+            "none (no data to draw)".to_string()
+        } else {
+            written.join(", ")
+        }
+    );
+    dir.write_text("report.md", &text)?;
+    Ok(text)
 }
 
 fn pm(m: Option<f64>, s: Option<f64>) -> String {
@@ -324,12 +348,94 @@ pub fn baseline_status(r: &WorkflowResult) -> String {
 
 /// Why the Pareto set is empty, from the search's rejection counts.
 pub fn no_feasible_design(r: &WorkflowResult) -> String {
+    let j = &r.rejections;
+    // Failed evaluations are the model's doing, not the box's: saying
+    // "widen the box" to them sends the user the wrong way.
+    let failures = if j.failed > 0 {
+        format!(
+            " {} evaluations failed outright or gave unusable aerodynamics: the aerodynamic model or the pitch may not suit this mechanism, so check them (--aero, --pitch) first.",
+            j.failed
+        )
+    } else {
+        String::new()
+    };
     format!(
-        "**No feasible design was found.** {}. Widen the box, relax r_max or start from a reference design closer to the constraints (φ0 ≥ {}°, QRR within ±{}).",
-        r.rejections.summary(),
+        "**No feasible design was found.** {}.{failures} Widen the box, relax r_max or start from a reference design closer to the constraints (φ0 ≥ {}°, QRR within ±{}).",
+        j.summary(),
         crate::evaluate::PHI_MIN_DEG,
         0.01
     )
+}
+
+/// The pitch model of a run in words: the prescribed fruit-fly profile
+/// with its rotation timing, or the passive hinge with its values (and the
+/// pitch design variables, when there are any).
+pub fn pitch_description(r: &WorkflowResult) -> String {
+    use crate::pitch::PitchModel;
+    let c = &r.config;
+    match &c.pitch_model {
+        PitchModel::Prescribed => {
+            // The workflow keeps the evaluator's default flip timing.
+            let a = crate::evaluate::EvaluatorConfig::with_r_max(1.0, Vec::new())
+                .pitch
+                .advance();
+            let timing = if a == 0.0 {
+                "symmetric rotation: each flip centred on the mechanism's stroke reversal (t_adv = 0)".to_string()
+            } else {
+                format!(
+                    "{} rotation: each flip {:.0} % of the period {} the mechanism's stroke reversal (t_adv = {a:+})",
+                    if a > 0.0 { "advanced" } else { "delayed" },
+                    100.0 * a.abs(),
+                    if a > 0.0 { "before" } else { "after" }
+                )
+            };
+            format!(
+                "prescribed fruit-fly profile (the paper's; 40° from the stroke plane in translation), {timing}"
+            )
+        }
+        PitchModel::Passive(h) => {
+            let f = crate::evaluate::DESIGN_FREQUENCY_HZ;
+            let f_n = h.natural_frequency_hz();
+            let mut s = format!(
+                "**passive**: the wing pitches on a torsional hinge {} (2-D UVLM, `uvlm2d::solve_passive`), stiffness {} N·m/rad (natural frequency in vacuo {f_n:.1} Hz, {:.2} × the {f} Hz design frequency), pitch inertia {:.3e} kg·m², damping {} N·m·s/rad, ",
+                if h.pivot == 0.0 {
+                    "at its leading edge".to_string()
+                } else {
+                    format!("{} chords behind its leading edge", h.pivot)
+                },
+                h.stiffness,
+                f_n / f,
+                h.inertia,
+                h.damping
+            );
+            match h.stop_deg {
+                Some(d) => {
+                    let _ = write!(
+                        s,
+                        "stops at {d}° from the stroke plane (α from {d}° to {}°) of stiffness {} N·m/rad",
+                        180.0 - d,
+                        h.stop_stiffness
+                    );
+                }
+                None => s.push_str("no stops"),
+            }
+            if let Some(v) = &c.pitch_design {
+                let _ = write!(
+                    s,
+                    "; the stiffness is a design variable from {} to {} N·m/rad (the baseline's is the value above)",
+                    v.min, v.max
+                );
+            }
+            if let Some(v) = &c.stop_design {
+                let _ = write!(
+                    s,
+                    "; the stop angle is a design variable from {}° to {}° (the baseline's is the value above)",
+                    v.min_deg, v.max_deg
+                );
+            }
+            s
+        }
+    }
 }
 
 /// A short name of an aerodynamic model.
@@ -343,7 +449,8 @@ fn model_name(m: &crate::evaluate::AeroModel) -> String {
     }
 }
 
-/// The report text.
+/// The report text, without the list of figures ([`write_report`] adds
+/// the ones it drew).
 pub fn markdown(r: &WorkflowResult) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# flapmech run: topology {}\n", r.title);
@@ -377,6 +484,7 @@ pub fn markdown(r: &WorkflowResult) -> String {
         },
         r.config.target_lift_gf
     );
+    let _ = writeln!(s, "Pitch: {}.\n", pitch_description(r));
     if let crate::workflow::Fidelity::Multi(m) = &r.config.fidelity {
         let _ = writeln!(
             s,
@@ -490,9 +598,5 @@ pub fn markdown(r: &WorkflowResult) -> String {
     for (name, secs) in &r.timings {
         let _ = writeln!(s, "- {name}: {secs:.1} s");
     }
-    let _ = writeln!(
-        s,
-        "\nFigures: pareto_front.svg, tolerance_cloud.svg, saving_vs_torque.svg, singularity.svg, sweep_profiles.svg, lift_coefficient.svg, mechanisms.svg, tolerance_fti.svg, tolerance_phi0.svg."
-    );
     s
 }

@@ -134,8 +134,34 @@ fn a_quick_passive_workflow_runs_and_refuses_a_quasi_steady_screen() {
     c.progress = false;
     c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
     let d = tmp("full");
-    let r = run(Topology::D, &c, &RunDir::create(&d).unwrap()).unwrap();
+    let dir = RunDir::create(&d).unwrap();
+    let r = run(Topology::D, &c, &dir).unwrap();
     assert!(!r.pareto.is_empty());
+    // The report and the printed summary (the same text) say the pitch is
+    // passive, with the hinge's values.
+    let text = flapmech::report::write_report(&dir, &r).unwrap();
+    assert_eq!(
+        std::fs::read_to_string(dir.file("report.md")).unwrap(),
+        text
+    );
+    let PitchModel::Passive(h) = &c.pitch_model else {
+        unreachable!()
+    };
+    for part in [
+        "Pitch: **passive**".to_string(),
+        "stiffness 0.05 N·m/rad".into(),
+        "at its leading edge".into(),
+        format!("stops at {}°", flapmech::cli::PASSIVE_STOP_DEG),
+        format!("of stiffness {} N·m/rad", h.stop_stiffness),
+        format!(
+            "{:.2} × the 15 Hz design frequency",
+            h.natural_frequency_hz() / 15.0
+        ),
+    ] {
+        assert!(text.contains(&part), "report lacks `{part}`:\n{text}");
+    }
+    assert!(!text.contains("prescribed fruit-fly"), "{text}");
+    assert_lists_the_figures_it_wrote(&dir, &text);
     // The front's pitch is the hinge's: it rotates through 90° and is held
     // near the 40° stops, not the fruit fly's history.
     for p in &r.pareto {
@@ -150,9 +176,206 @@ fn a_quick_passive_workflow_runs_and_refuses_a_quasi_steady_screen() {
     let m = tmp("multi");
     let e = run(Topology::D, &c, &RunDir::create(&m).unwrap());
     assert!(matches!(e, Err(flapmech::FlapError::Config(_))), "{e:?}");
+    // Refused before the directory was claimed.
+    assert_no_run_files(&m);
     for x in [d, m] {
         let _ = std::fs::remove_dir_all(x);
     }
+}
+
+/// The figures a report lists are exactly the SVG files in its directory.
+fn assert_lists_the_figures_it_wrote(dir: &flapmech::output::RunDir, text: &str) {
+    let line = text
+        .lines()
+        .find_map(|l| l.strip_prefix("Figures: "))
+        .expect("a Figures line");
+    let mut listed: Vec<String> = line
+        .trim_end_matches('.')
+        .split(", ")
+        .map(String::from)
+        .collect();
+    let mut on_disk: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".svg"))
+        .collect();
+    listed.sort();
+    on_disk.sort();
+    assert_eq!(listed, on_disk, "{text}");
+}
+
+/// Neither a fingerprint nor the settings: no run claimed `dir`.
+fn assert_no_run_files(dir: &std::path::Path) {
+    for f in ["fingerprint.json", "config.json", "baseline.json"] {
+        assert!(
+            !dir.join(f).exists(),
+            "{} was written",
+            dir.join(f).display()
+        );
+    }
+}
+
+fn temp(tag: &str) -> std::path::PathBuf {
+    let d = std::env::temp_dir().join(format!("flapmech-pitfall-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn parse(args: &[&str]) -> Result<flapmech::cli::RunArgs, flapmech::FlapError> {
+    match flapmech::cli::Command::new("deng_pareto", "x").parse(args.iter().copied())? {
+        flapmech::cli::Parsed::Run(a) => Ok(a),
+        flapmech::cli::Parsed::Help => panic!("help"),
+    }
+}
+
+/// The issue's first pitfall: `--aero quasi-steady --pitch passive` (and
+/// uvlm3d) ran the whole workflow, exited 0 with "No feasible design…
+/// Widen the box". It is refused at the start, by the command line before
+/// it makes the output directory, by the settings' validation and by the
+/// workflow before it claims a directory it is given.
+#[test]
+fn a_passive_pitch_with_a_model_that_cannot_integrate_it_is_refused_at_the_start() {
+    use flapmech::FlapError;
+    use flapmech::output::RunDir;
+    use flapmech::workflow::run;
+    let out = temp("model");
+    let out_s = out.to_str().unwrap();
+    for aero in ["quasi-steady", "uvlm3d"] {
+        for args in [
+            ["--aero", aero, "--pitch", "passive", "--out", out_s],
+            ["--pitch", "passive", "--out", out_s, "--aero", aero],
+        ] {
+            match parse(&args) {
+                Err(FlapError::Config(m)) => assert!(m.contains("2-D UVLM"), "{m}"),
+                other => panic!("{args:?}: {other:?}"),
+            }
+            assert!(!out.exists(), "{args:?} made {}", out.display());
+        }
+        // Each alone is fine.
+        assert!(parse(&["--aero", aero]).is_ok());
+        let mut c = parse(&["--aero", aero, "--quick"])
+            .unwrap()
+            .workflow_config();
+        c.progress = false;
+        c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+        assert!(matches!(c.validate(), Err(FlapError::Config(_))), "{aero}");
+        let e = run(Topology::D, &c, &RunDir::create(&out).unwrap());
+        assert!(matches!(e, Err(FlapError::Config(_))), "{aero}: {e:?}");
+        assert_no_run_files(&out);
+        // The evaluator refuses it when made, not design by design.
+        let mut ec = config(c.pitch_model.clone());
+        ec.aero = c.aero.clone();
+        let e = Evaluator::new(Topology::D, ec);
+        assert!(matches!(e, Err(FlapError::Config(_))), "{aero}: {e:?}");
+        let _ = std::fs::remove_dir_all(&out);
+    }
+    assert!(parse(&["--pitch", "passive"]).is_ok());
+}
+
+/// The second pitfall: `--pitch passive=1e30` ran to a front of C̄_L 0.00,
+/// 1.8e9 Hz and 6e25 W. The stiffness must give the hinge a natural
+/// frequency in vacuo between 0.01 and 100 times the flapping frequency,
+/// on the command line, in the settings, in the evaluator and for the
+/// stiffness variable's bounds.
+#[test]
+fn hinge_stiffnesses_outside_the_physical_range_are_refused() {
+    use flapmech::FlapError;
+    use flapmech::pitch::{HINGE_FREQUENCY_RATIO, StiffnessVariable};
+    use flapmech::workflow::WorkflowConfig;
+    let f = flapmech::evaluate::DESIGN_FREQUENCY_HZ;
+    let PitchModel::Passive(h) = flapmech::cli::pitch_model(Some(0.05)) else {
+        unreachable!()
+    };
+    let (lo, hi) = h.stiffness_range(f);
+    assert_eq!(flapmech::cli::hinge_stiffness_range(), (lo, hi));
+    // The ends are the natural-frequency ratios, √(k/I)/2π over f.
+    for (k, ratio) in [(lo, HINGE_FREQUENCY_RATIO.0), (hi, HINGE_FREQUENCY_RATIO.1)] {
+        let r = PassiveHinge { stiffness: k, ..h }.natural_frequency_hz() / f;
+        assert!((r / ratio - 1.0).abs() < 1e-12, "{k}: {r}");
+    }
+    // The paper wing's: I = m c̄²/3 = 1.45e-6 kg·m², so 1.3e-6 to 1.3e2.
+    assert!((lo / 1.289e-6 - 1.0).abs() < 1e-3 && (hi / 128.9 - 1.0).abs() < 1e-3);
+    // The default and the study's bounds are well inside.
+    let study = StiffnessVariable {
+        min: 0.005,
+        max: 0.5,
+    };
+    for k in [
+        flapmech::cli::DEFAULT_HINGE_STIFFNESS,
+        study.min,
+        study.max,
+        lo,
+        hi,
+    ] {
+        assert!(
+            PassiveHinge { stiffness: k, ..h }
+                .check_stiffness_range(f)
+                .is_ok()
+        );
+        assert!(parse(&["--pitch", &format!("passive={k}")]).is_ok(), "{k}");
+    }
+    let mut ec = config(PitchModel::Passive(h));
+    ec.pitch_design = Some(study);
+    assert!(Evaluator::new(Topology::D, ec).is_ok());
+    for k in [1e30, 1.01 * hi, 0.99 * lo, 1e-9] {
+        let bad = PassiveHinge { stiffness: k, ..h };
+        match parse(&["--pitch", &format!("passive={k}")]) {
+            Err(FlapError::Usage(m)) => {
+                assert!(
+                    m.contains("physical range") && m.contains("natural frequency"),
+                    "{m}"
+                )
+            }
+            other => panic!("{k}: {other:?}"),
+        }
+        let e = Evaluator::new(Topology::D, config(PitchModel::Passive(bad)));
+        assert!(matches!(e, Err(FlapError::Config(_))), "{k}: {e:?}");
+        let mut c = WorkflowConfig::quick();
+        c.pitch_model = PitchModel::Passive(bad);
+        assert!(matches!(c.validate(), Err(FlapError::Config(_))), "{k}");
+    }
+    // Bounds of the stiffness variable: both inside, on the hinge's inertia.
+    for (min, max) in [(0.005, 1e3), (1e-7, 0.5)] {
+        let v = StiffnessVariable { min, max };
+        assert!(v.validate().is_ok());
+        let mut ec = config(PitchModel::Passive(h));
+        ec.pitch_design = Some(v);
+        match Evaluator::new(Topology::D, ec) {
+            Err(FlapError::Config(m)) => assert!(m.contains("bounds"), "{m}"),
+            other => panic!("{v:?}: {other:?}"),
+        }
+        let mut c = WorkflowConfig::quick();
+        c.pitch_model = PitchModel::Passive(h);
+        c.pitch_design = Some(v);
+        assert!(matches!(c.validate(), Err(FlapError::Config(_))), "{v:?}");
+    }
+}
+
+/// A stiffness inside the range that still makes no cycle — at 1e-5 N·m/rad
+/// (f_n = 0.03 f) the wing tumbles through its soft stops and the mean
+/// power comes out negative — stops the run at the baseline with the
+/// reason, instead of a search that rescales such designs.
+#[test]
+fn a_baseline_with_unusable_aerodynamics_stops_the_run() {
+    use flapmech::output::RunDir;
+    use flapmech::workflow::{WorkflowConfig, run};
+    let mut c = WorkflowConfig::quick();
+    c.progress = false;
+    c.pitch_model = flapmech::cli::pitch_model(Some(1e-5));
+    assert!(c.validate().is_ok());
+    let d = temp("tumble");
+    let dir = RunDir::create(&d).unwrap();
+    match run(Topology::D, &c, &dir) {
+        Err(flapmech::FlapError::Evaluation(m)) => {
+            assert!(m.contains("baseline") && m.contains("mean power"), "{m}");
+            assert!(m.contains("--pitch"), "{m}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // No baseline was saved, so a rerun meets the same error.
+    assert!(!dir.file("baseline.json").exists());
+    drop(dir);
+    let _ = std::fs::remove_dir_all(d);
 }
 
 /// With the stiffness as a design variable, each front design's values are

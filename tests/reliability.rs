@@ -162,10 +162,42 @@ fn an_empty_front_says_which_constraint_rejected_the_candidates() {
         j.evaluations - j.failed,
         "every evaluated candidate fails FTI"
     );
-    write_report(&dir, &r).unwrap();
+    let text = write_report(&dir, &r).unwrap();
     let md = markdown(&r);
     assert!(md.contains("No feasible design"), "{md}");
     assert!(md.contains(&format!("fti {}", j.violated[4])), "{md}");
+    // The report names the pitch model, and lists only the figures it drew:
+    // without a front there is no tolerance cloud, no saving figure.
+    assert!(
+        md.contains("Pitch: prescribed fruit-fly profile") && md.contains("t_adv = 0"),
+        "{md}"
+    );
+    let figures = text
+        .lines()
+        .find_map(|l| l.strip_prefix("Figures: "))
+        .expect("a Figures line");
+    for f in figures.trim_end_matches('.').split(", ") {
+        assert!(dir.file(f).exists(), "{f} is listed but was not written");
+    }
+    for absent in [
+        "tolerance_cloud.svg",
+        "saving_vs_torque.svg",
+        "tolerance_fti.svg",
+    ] {
+        assert!(!figures.contains(absent), "{figures}");
+        assert!(!dir.file(absent).exists());
+    }
+    assert!(figures.contains("mechanisms.svg"), "{figures}");
+    // Failed evaluations point at the model before the box.
+    assert_eq!(j.failed, 0);
+    assert!(!md.contains("--aero"), "{md}");
+    let mut failing = r.clone();
+    failing.rejections.failed = 7;
+    let advice = flapmech::report::no_feasible_design(&failing);
+    assert!(
+        advice.contains("7 evaluations failed") && advice.contains("(--aero, --pitch) first"),
+        "{advice}"
+    );
     drop(dir);
     let _ = std::fs::remove_dir_all(&path);
 }
@@ -198,6 +230,79 @@ fn a_reference_without_aerodynamics_is_recorded_not_fatal() {
     assert!(markdown(&r).contains("no power-saving reference"));
     drop(dir);
     let _ = std::fs::remove_dir_all(&path);
+}
+
+/// A model that fails on the baseline's regular cycle fails on every design
+/// (here a UVLM without panels): the run stops at the baseline with the
+/// reason instead of a search that collects only failures and ends with
+/// "No feasible design… Widen the box".
+#[test]
+fn a_baseline_whose_solve_fails_stops_the_run() {
+    use flapmech::evaluate::AeroModel;
+    let path = tmp("nosolve");
+    let dir = RunDir::create(&path).unwrap();
+    let mut cfg = quick();
+    cfg.aero = AeroModel::Uvlm(flapmech::uvlm2d::SolverConfig::default().with_panels(0));
+    match run(Topology::D, &cfg, &dir) {
+        Err(FlapError::Evaluation(m)) => {
+            assert!(
+                m.contains("reconstructed baseline's aerodynamics failed"),
+                "{m}"
+            );
+            assert!(m.contains("--aero"), "{m}");
+        }
+        other => panic!("{other:?}"),
+    }
+    assert!(!dir.file("baseline.json").exists() && !dir.file("pareto.json").exists());
+    drop(dir);
+    let _ = std::fs::remove_dir_all(&path);
+}
+
+/// What the comparisons accept: a lift coefficient above round-off, a
+/// positive finite power, a finite torque; the D baseline passes, and each
+/// way a solve can come out unusable is refused.
+#[test]
+fn aerodynamics_without_lift_or_positive_power_are_unusable() {
+    use flapmech::baseline::Baseline;
+    use flapmech::evaluate::{Evaluator, EvaluatorConfig};
+    use flapmech::workflow::{MIN_LIFT_COEFFICIENT, check_usable};
+    let b = Baseline::shipped(Topology::D);
+    let mut c = EvaluatorConfig::paper(Topology::D, b.region());
+    c.aero = quick().aero;
+    let ev = Evaluator::new(Topology::D, c).unwrap();
+    let good = ev
+        .evaluate_layout(&b.layout, true)
+        .unwrap()
+        .aero
+        .unwrap()
+        .summary;
+    assert!(check_usable(&good).is_ok());
+    assert!(good.mean_lift_coefficient > 1e5 * MIN_LIFT_COEFFICIENT);
+    // The 1e30 N·m/rad hinge's front: a wing held across the stroke.
+    let mut zero = good;
+    zero.mean_lift_coefficient = 1.08e-16;
+    zero.mean_lift = 7.9e-17;
+    let mut negative = good;
+    negative.mean_lift_coefficient = -0.45;
+    negative.mean_lift = -0.3;
+    let mut nan = good;
+    nan.mean_lift = f64::NAN;
+    let mut windmill = good;
+    windmill.mean_power = -1.26;
+    let mut torque = good;
+    torque.peak_input_torque = f64::INFINITY;
+    for (name, s, word) in [
+        ("zero lift", zero, "lift"),
+        ("negative lift", negative, "lift"),
+        ("NaN lift", nan, "lift"),
+        ("negative power", windmill, "power"),
+        ("infinite torque", torque, "torque"),
+    ] {
+        match check_usable(&s) {
+            Err(FlapError::Evaluation(m)) => assert!(m.contains(word), "{name}: {m}"),
+            other => panic!("{name}: {other:?}"),
+        }
+    }
 }
 
 #[test]

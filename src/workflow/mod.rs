@@ -155,6 +155,39 @@ impl WorkflowConfig {
         c
     }
 
+    /// Checks the settings no run can use, before anything is written
+    /// ([`run_space`] calls it before claiming its directory, the command
+    /// line before making one): a passive pitch with a model that cannot
+    /// integrate it (in any stage of a multi-fidelity run), or a hinge or
+    /// stiffness bounds outside the physical range at the design frequency
+    /// ([`crate::evaluate::check_pitch`]).
+    ///
+    /// # Errors
+    /// [`FlapError::Config`] saying what is wrong.
+    pub fn validate(&self) -> Result<(), FlapError> {
+        let check = |aero: &AeroModel| {
+            crate::evaluate::check_pitch(
+                aero,
+                &self.pitch_model,
+                self.pitch_design.as_ref(),
+                crate::evaluate::DESIGN_FREQUENCY_HZ,
+            )
+        };
+        check(&self.aero)?;
+        if let Fidelity::Multi(m) = &self.fidelity {
+            m.validate()?;
+            if check(&m.screen).and(check(&m.samples)).is_err() {
+                return Err(FlapError::Config(
+                    "a passive pitch needs the 2-D UVLM in every stage; the multi-fidelity run screens with the quasi-steady model, so run it with --fidelity full".into(),
+                ));
+            }
+        }
+        if let Some(v) = &self.stop_design {
+            v.validate()?;
+        }
+        Ok(())
+    }
+
     /// The coarse 3-D UVLM of a quick run with `--aero uvlm3d`: 4 × 6
     /// panels, 40 steps per cycle, two cycles (the paper's 9 × 15, 100
     /// steps and three cycles are [`uvlm3d::SolverConfig::default`]).
@@ -223,6 +256,48 @@ impl DesignRecord {
     }
 }
 
+/// The smallest mean lift coefficient that counts as lift: below it a
+/// design makes none. A wing held across the stroke (α = 90°) gives
+/// C̄_L ≈ 10⁻¹⁶ of round-off, which the rescaling to the target lift would
+/// turn into 10⁹ Hz and 10²⁵ W; at 10⁻⁶ (a millionth of a hovering wing's
+/// C̄_L ~ 1) the target would already need a thousand times the design
+/// frequency, far outside the constant-coefficient scaling.
+pub const MIN_LIFT_COEFFICIENT: f64 = 1e-6;
+
+/// Checks that an evaluated design's aerodynamics can stand in the
+/// comparisons: a finite lift coefficient above [`MIN_LIFT_COEFFICIENT`],
+/// a finite positive power (over a periodic cycle a wing in still air can
+/// only give energy to the air; a negative mean says the pitch never
+/// settled, e.g. a wing tumbling through its stops) and a finite peak
+/// torque. A design that fails is infeasible: never a front member, never
+/// a reference the others are rescaled against.
+///
+/// # Errors
+/// [`FlapError::Evaluation`] saying which value is unusable.
+pub fn check_usable(s: &wing_power::CycleSummary) -> Result<(), FlapError> {
+    let bad = |what: String| Err(FlapError::Evaluation(what));
+    let c_l = s.mean_lift_coefficient;
+    if !(c_l.is_finite() && s.mean_lift.is_finite() && c_l > MIN_LIFT_COEFFICIENT) {
+        return bad(format!(
+            "the design makes no usable lift (C̄_L = {c_l:.3e}, L̄ = {:.3e} N; at least C̄_L = {MIN_LIFT_COEFFICIENT:e} is needed to rescale it to the target lift)",
+            s.mean_lift
+        ));
+    }
+    let p = s.design_power();
+    if !(p.is_finite() && p > 0.0 && s.mean_power.is_finite()) {
+        return bad(format!(
+            "the design's mean power {p:.3e} W is not finite and positive (a negative mean says the pitch did not settle into a cycle)"
+        ));
+    }
+    if !s.peak_input_torque.is_finite() {
+        return bad(format!(
+            "the design's peak input torque {:.3e} N·m is not finite",
+            s.peak_input_torque
+        ));
+    }
+    Ok(())
+}
+
 fn record(
     index: Option<usize>,
     x: Vec<f64>,
@@ -269,6 +344,15 @@ fn record(
     r.power_w = s.design_power();
     r.peak_torque_nm = s.peak_input_torque;
     r.history = Some(a.history.clone());
+    // Never rescaled: the values above stay for the report to show.
+    if let Err(e) = check_usable(s) {
+        // The reason alone: the record's readers add their own context.
+        r.aero_error = Some(match e {
+            FlapError::Evaluation(m) => m,
+            other => other.to_string(),
+        });
+        return r;
+    }
     match s.at_lift(target_lift) {
         Ok(op) => {
             let b = op.in_builder_units();
@@ -286,6 +370,89 @@ fn record(
         Err(e) => r.aero_error = Some(format!("cannot rescale to the target lift: {e}")),
     }
     r
+}
+
+/// The reference design's evaluation, as lenient as a comparison allows.
+///
+/// A reference that violates constraints, whose mechanism does not complete
+/// a regular cycle (no aerodynamics run), or whose sweep a model's input
+/// check refuses (the sweep is this design's own) is a result: the reason
+/// is kept in [`DesignEvaluation::aero_error`], every saving is NaN, and the
+/// search still starts from it. Aerodynamics that ran and came out
+/// unusable ([`check_usable`]), or a solve that failed (diverged, did not
+/// converge, or a solver setting it refuses), stop the run with
+/// [`FlapError::Evaluation`]: every design shares the model and pitch that
+/// failed here, so the search could only collect failures, and there would
+/// be no reference to rescale the others against.
+fn evaluate_baseline(
+    evaluator: &Evaluator,
+    layout: &[P2],
+    label: &str,
+) -> Result<DesignEvaluation, FlapError> {
+    let stop = |why: String| {
+        FlapError::Evaluation(format!(
+            "the {label}'s aerodynamics failed ({why}); every design is evaluated with the same aerodynamic model and pitch, so the run stops before the search: check the model and pitch settings (--aero, --pitch)"
+        ))
+    };
+    let (cycle, kinematics) = evaluator.kinematics(layout)?;
+    let constraints = evaluator.constraints(&kinematics);
+    let (aero, aero_error) = if kinematics.outcome.is_ok() {
+        match evaluator.aero(&cycle, kinematics.phi0) {
+            Ok(a) => {
+                if let Err(e) = check_usable(&a.summary) {
+                    return Err(stop(match e {
+                        FlapError::Evaluation(m) => m,
+                        other => other.to_string(),
+                    }));
+                }
+                (Some(a), None)
+            }
+            Err(e) if solve_failed(&e) => return Err(stop(e.to_string())),
+            Err(e) => (None, Some(e.to_string())),
+        }
+    } else {
+        (
+            None,
+            Some(format!(
+                "the mechanism does not complete a regular cycle ({})",
+                kinematics.outcome
+            )),
+        )
+    };
+    Ok(DesignEvaluation {
+        layout: layout.to_vec(),
+        kinematics,
+        constraints,
+        aero,
+        aero_error,
+    })
+}
+
+/// Whether an aerodynamic error is the solve failing (a solution that
+/// became non-finite, a passive coupling that did not converge, a lattice
+/// or setting the solver refuses) rather than an input check refusing one
+/// design's sweep: the former would fail every design alike.
+fn solve_failed(e: &FlapError) -> bool {
+    use uvlm2d::UvlmError as U2;
+    use uvlm3d::Uvlm3dError as U3;
+    matches!(
+        e,
+        FlapError::Uvlm(
+            U2::Diverged { .. }
+                | U2::CouplingNotConverged { .. }
+                | U2::IndefiniteMassMatrix { .. }
+                | U2::ZeroPanels
+                | U2::ZeroTimeDivisor
+                | U2::InvalidParameter { .. }
+                | U2::InvalidStopper { .. }
+        ) | FlapError::Uvlm3d(
+            U3::Diverged { .. }
+                | U3::SingularLattice
+                | U3::EmptyLattice { .. }
+                | U3::InvalidParameter { .. }
+                | U3::InvalidPlanform(_)
+        ) | FlapError::WingPower(wing_power::WingPowerError::NonFiniteResult { .. })
+    )
 }
 
 /// Everything a finished run produced.
@@ -340,7 +507,8 @@ pub struct WorkflowResult {
 pub struct Rejections {
     /// Evaluations made.
     pub evaluations: u64,
-    /// Evaluations whose simulation or aerodynamics failed outright.
+    /// Evaluations whose simulation or aerodynamics failed outright, or
+    /// whose aerodynamics [`check_usable`] refused.
     pub failed: u64,
     /// Evaluations that met every constraint.
     pub feasible: u64,
@@ -358,7 +526,10 @@ impl Rejections {
             .map(|(name, n)| format!("{name} {n}"))
             .collect();
         if self.failed > 0 {
-            parts.push(format!("failed to simulate or evaluate {}", self.failed));
+            parts.push(format!(
+                "failed to simulate or evaluate, or gave unusable aerodynamics {}",
+                self.failed
+            ));
         }
         format!(
             "{} of {} evaluations were feasible; rejected by: {}",
@@ -536,16 +707,16 @@ pub fn run_space(
     config: &WorkflowConfig,
     dir: &RunDir,
 ) -> Result<WorkflowResult, FlapError> {
-    dir.claim(&fingerprint(
+    // Settings no run can use are refused before the directory is claimed:
+    // no fingerprint or config file for a run that never starts.
+    config.validate()?;
+    let fp = fingerprint(
         space.as_ref(),
         baseline_label,
         baseline_layout,
         &region,
         config,
-    ))?;
-    dir.write_json("config.json", config)?;
-    let mode = ProgressMode::from_flag(config.progress);
-    let mut clock = StageClock::load(dir)?;
+    );
     let target_lift = units::gram_force_to_newtons(config.target_lift_gf);
     // Bands are given in mm; the space knows how long its crank really is.
     let tolerance = ToleranceSettings {
@@ -564,19 +735,10 @@ pub fn run_space(
             .build()?;
     }
     let evaluator = Evaluator::for_space(space.clone(), ecfg)?;
+    // `config.validate` checked the stages' models.
     let multi = match &config.fidelity {
         Fidelity::Full => None,
-        Fidelity::Multi(m) => {
-            m.validate()?;
-            let passive_capable = |a: &AeroModel| matches!(a, AeroModel::Uvlm(_));
-            let capable = passive_capable(&m.screen) && passive_capable(&m.samples);
-            if !(config.pitch_model.is_prescribed() || capable) {
-                return Err(FlapError::Config(
-                    "a passive pitch needs the 2-D UVLM in every stage; the multi-fidelity run screens with the quasi-steady model, so run it with --fidelity full".into(),
-                ));
-            }
-            Some(m.as_ref().clone())
-        }
+        Fidelity::Multi(m) => Some(m.as_ref().clone()),
     };
     let with_model = |aero: &AeroModel| {
         let mut c = evaluator.config().clone();
@@ -587,6 +749,11 @@ pub fn run_space(
         Some(m) => (Some(with_model(&m.screen)?), Some(with_model(&m.samples)?)),
         None => (None, None),
     };
+    // Every evaluator is made (and so checked) before the claim.
+    dir.claim(&fp)?;
+    dir.write_json("config.json", config)?;
+    let mode = ProgressMode::from_flag(config.progress);
+    let mut clock = StageClock::load(dir)?;
     let names = evaluator.design_names();
     // The hinge stiffness entry (if any) every geometric vector gets.
     let pitch_x = evaluator.pitch_entries();
@@ -596,13 +763,12 @@ pub fn run_space(
         v
     };
 
-    // 1. Baseline. A baseline that violates constraints, or whose
-    // aerodynamics cannot be evaluated, is a result to report: the search
-    // still starts from it.
+    // 1. Baseline: a result to report even outside the constraints, or
+    // without aerodynamics (`evaluate_baseline` says when it stops the run).
     let base: DesignRecord = match dir.read_json("baseline.json")? {
         Some(b) => b,
         None => {
-            let d = evaluator.evaluate_layout_lenient(baseline_layout)?;
+            let d = evaluate_baseline(&evaluator, baseline_layout, baseline_label)?;
             let x = with_pitch(&space.design_from_layout(baseline_layout));
             let r = record(None, x, &d, target_lift, None);
             dir.write_json("baseline.json", &r)?;
@@ -778,11 +944,17 @@ pub fn run_space(
             if multi.is_some() {
                 kept = full_fidelity_front(kept, config.pareto_size);
             }
-            let recs: Vec<DesignRecord> = kept
-                .into_iter()
-                .enumerate()
-                .map(|(i, (x, d))| record(Some(i), x, &d, target_lift, Some(&reference)))
-                .collect();
+            // A design whose values cannot be rescaled is no front member
+            // (the search already refuses unusable ones; this catches the
+            // rescaling's own failures), and the indices stay contiguous.
+            let mut recs: Vec<DesignRecord> = Vec::with_capacity(kept.len());
+            for (x, d) in kept {
+                let r = record(Some(recs.len()), x, &d, target_lift, Some(&reference));
+                match &r.aero_error {
+                    None => recs.push(r),
+                    Some(e) => eprintln!("a front design was left out: {e}"),
+                }
+            }
             dir.write_json("pareto.json", &recs)?;
             dir.write_table("pareto.csv", &design_table(&names, &recs))?;
             recs

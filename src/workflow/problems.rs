@@ -80,10 +80,12 @@ impl Problem for SeedProblem {
 }
 
 /// The Pareto objectives of an evaluated design, (−L̄, P̄) at the design
-/// frequency; `None` without aerodynamics.
+/// frequency; `None` without aerodynamics, or with aerodynamics that
+/// [`super::check_usable`] refuses.
 pub(crate) fn pareto_objectives(d: &DesignEvaluation) -> Option<Vec<f64>> {
     d.aero
         .as_ref()
+        .filter(|a| super::check_usable(&a.summary).is_ok())
         .map(|a| vec![-a.summary.mean_lift, a.summary.mean_power])
 }
 
@@ -164,6 +166,15 @@ impl Problem for ParetoProblem {
                 return Err(e);
             }
         };
+        // Aerodynamics that ran but make no usable lift (or power) are a
+        // failed evaluation, not a point of the front: with them the
+        // near-zero-lift end of the front would be round-off.
+        if let Some(a) = &d.aero
+            && let Err(e) = super::check_usable(&a.summary)
+        {
+            self.tally.count(None);
+            return Err(EvalFailure::new(e.to_string()));
+        }
         self.tally.count(Some(&d.constraints.values));
         let g = d.constraints.values.to_vec();
         Ok(match pareto_objectives(&d) {
