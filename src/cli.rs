@@ -129,6 +129,169 @@ pub struct RunArgs {
     /// Passive pitch with this hinge stiffness, N·m/rad (`--pitch
     /// passive[=<stiffness>]`; `None`: the prescribed fruit-fly pitch).
     pub passive_stiffness: Option<f64>,
+    /// How power is counted and which pitch levers are searched (`--power`,
+    /// `--recovery`, `--pitch-shape`, `--design-pitch`).
+    pub study: StudyOptions,
+}
+
+/// The power accounting and the wing-kinematics options of a workflow run.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StudyOptions {
+    /// `--power sweep|total` (`None`: sweep for a prescribed pitch, total
+    /// for a passive one).
+    pub power: Option<wing_power::PowerAccounting>,
+    /// `--recovery η`: the fraction of the power the wing returns that the
+    /// drive recovers (`None`: 1, the plain mean).
+    pub recovery: Option<f64>,
+    /// `--pitch-shape`: the prescribed pitch's shape.
+    pub pitch_shape: crate::prescribed::PitchShape,
+    /// `--design-pitch`: search the pitch's levers beside the linkage (the
+    /// prescribed shape's angle, duration and advance, or the passive
+    /// hinge's stiffness and stop angle).
+    pub design_pitch: bool,
+}
+
+/// Bounds of the passive hinge's stiffness as a design variable under
+/// `--design-pitch`, N·m/rad: a decade either side of
+/// [`DEFAULT_HINGE_STIFFNESS`].
+pub const DESIGN_STIFFNESS: crate::pitch::StiffnessVariable = crate::pitch::StiffnessVariable {
+    min: 0.005,
+    max: 0.5,
+};
+
+/// Bounds of the stop angle as a design variable under `--design-pitch`,
+/// degrees: the translational angles of attack of hovering insects and
+/// below, to where the robofly's lift falls off.
+pub const DESIGN_STOP: crate::pitch::StopVariable = crate::pitch::StopVariable {
+    min_deg: 10.0,
+    max_deg: 60.0,
+};
+
+impl StudyOptions {
+    /// Sets these options on a workflow configuration.
+    pub fn apply(&self, c: &mut crate::workflow::WorkflowConfig) {
+        use crate::prescribed::{PitchShape, ShapeVariables};
+        let passive = !c.pitch_model.is_prescribed();
+        c.power_accounting = self.power.unwrap_or(if passive {
+            wing_power::PowerAccounting::Total
+        } else {
+            wing_power::PowerAccounting::Sweep
+        });
+        if let Some(eta) = self.recovery {
+            c.power_mean = match eta {
+                1.0 => wing_power::PowerMean::Plain,
+                0.0 => wing_power::PowerMean::PositivePart,
+                _ => wing_power::PowerMean::Regenerative { recovery: eta },
+            };
+        }
+        c.pitch_shape = self.pitch_shape;
+        if self.design_pitch {
+            if passive {
+                c.pitch_design = Some(DESIGN_STIFFNESS);
+                c.stop_design = Some(DESIGN_STOP);
+            } else {
+                let all = ShapeVariables::all();
+                c.shape_design = Some(match self.pitch_shape {
+                    PitchShape::Rotation { .. } => all,
+                    _ => ShapeVariables {
+                        midstroke_deg: all.midstroke_deg,
+                        ..ShapeVariables::default()
+                    },
+                });
+                if self.pitch_shape.is_fruit_fly() {
+                    // The angle needs a shape that has it: the fruit fly's
+                    // profile scaled about 90°, from its own 40°.
+                    c.pitch_shape = PitchShape::ScaledFruitFly {
+                        midstroke_deg: 40.0,
+                    };
+                }
+            }
+        }
+    }
+
+    /// The part of a default directory name these options add (`None`:
+    /// all defaults).
+    pub fn tag(&self) -> Option<String> {
+        use crate::prescribed::PitchShape;
+        let mut parts = Vec::new();
+        match self.power {
+            Some(wing_power::PowerAccounting::Total) => parts.push("total".to_string()),
+            Some(_) => parts.push("sweep".to_string()),
+            None => {}
+        }
+        if let Some(eta) = self.recovery {
+            parts.push(format!("recovery{eta}"));
+        }
+        match self.pitch_shape {
+            PitchShape::ScaledFruitFly { midstroke_deg } => {
+                parts.push(format!("ff{midstroke_deg}"))
+            }
+            PitchShape::Rotation {
+                midstroke_deg,
+                duration,
+                advance,
+            } => parts.push(format!("rot{midstroke_deg}_{duration}_{advance}")),
+            _ => {}
+        }
+        if self.design_pitch {
+            parts.push("designpitch".into());
+        }
+        (!parts.is_empty()).then(|| parts.join("-"))
+    }
+}
+
+fn parse_power(text: &str) -> Result<wing_power::PowerAccounting, FlapError> {
+    match text {
+        "sweep" => Ok(wing_power::PowerAccounting::Sweep),
+        "total" => Ok(wing_power::PowerAccounting::Total),
+        _ => Err(FlapError::Usage(format!(
+            "--power takes sweep or total, not `{text}`"
+        ))),
+    }
+}
+
+fn parse_recovery(text: &str) -> Result<f64, FlapError> {
+    match text.parse::<f64>() {
+        Ok(v) if (0.0..=1.0).contains(&v) => Ok(v),
+        _ => Err(FlapError::Usage(format!(
+            "--recovery takes the recovered fraction of returned power, 0 to 1, not `{text}`"
+        ))),
+    }
+}
+
+/// Parses `fruitfly`, `scaled=<deg>` or `rotation=<deg>,<duration>,<advance>`.
+fn parse_shape(text: &str) -> Result<crate::prescribed::PitchShape, FlapError> {
+    use crate::prescribed::PitchShape;
+    let bad = || {
+        FlapError::Usage(format!(
+            "--pitch-shape takes fruitfly, scaled=<mid-stroke deg> or rotation=<mid-stroke deg>,<duration>,<advance> (fractions of the period), not `{text}`"
+        ))
+    };
+    let nums = |v: &str| -> Result<Vec<f64>, FlapError> {
+        v.split(',')
+            .map(|x| x.trim().parse::<f64>().map_err(|_| bad()))
+            .collect()
+    };
+    let shape = match text.split_once('=') {
+        None if text == "fruitfly" => PitchShape::FruitFly,
+        Some(("scaled", v)) => match nums(v)?.as_slice() {
+            [m] => PitchShape::ScaledFruitFly { midstroke_deg: *m },
+            _ => return Err(bad()),
+        },
+        Some(("rotation", v)) => match nums(v)?.as_slice() {
+            [m, d, a] => PitchShape::Rotation {
+                midstroke_deg: *m,
+                duration: *d,
+                advance: *a,
+            },
+            _ => return Err(bad()),
+        },
+        _ => return Err(bad()),
+    };
+    shape
+        .validate()
+        .map_err(|e| FlapError::Usage(format!("--pitch-shape {text}: {e}")))?;
+    Ok(shape)
 }
 
 /// The hinge stiffness of `--pitch passive` without a value, N·m/rad: with
@@ -280,10 +443,9 @@ impl RunArgs {
             c.seed = s;
         }
         c.pitch_model = pitch_model(self.passive_stiffness);
-        if !c.pitch_model.is_prescribed() {
-            // A passive wing's drive pays the pitch through the pivot.
-            c.power_accounting = wing_power::PowerAccounting::Total;
-        }
+        // A passive wing's drive pays the pitch through the pivot: total
+        // power unless the command line says otherwise (then refused).
+        self.study.apply(&mut c);
         c
     }
 }
@@ -441,6 +603,19 @@ impl Command {
             ));
             lines.extend(
                 [
+                    "  --pitch-shape S  the prescribed pitch: fruitfly (default, the paper's",
+                    "                40° profile), scaled=<mid-stroke deg> (the fruit fly's",
+                    "                scaled about 90°) or rotation=<deg>,<duration>,<advance>",
+                    "                (held angle, smooth flips; fractions of the period)",
+                    "  --design-pitch  search the pitch's levers beside the linkage: the",
+                    "                prescribed shape's angle (and rotation's duration and",
+                    "                advance), or the passive hinge's stiffness and stop",
+                    "  --power P     sweep (default for a prescribed pitch: the paper's) or",
+                    "                total (sweep and pitch: what the drive delivers; always",
+                    "                for a passive pitch; 2-D UVLM only)",
+                    "  --recovery E  the fraction of the power the wing returns that the",
+                    "                drive recovers, 0 to 1 (default 1, the plain mean;",
+                    "                0: the positive part)",
                     "  --seed N      seed of the search and the samples (default 2026); the",
                     "                results are the same for a seed on any number of cores;",
                     "                another seed is named in the default DIR",
@@ -472,6 +647,7 @@ impl Command {
         let mut fidelity = parse_fidelity(DEFAULT_FIDELITY)?;
         let mut seed = None;
         let mut passive_stiffness = None;
+        let mut study = StudyOptions::default();
         while let Some(arg) = p.next().map_err(|e| usage(e.to_string()))? {
             match arg {
                 Arg::Short('h') | Arg::Long("help") => return Ok(Parsed::Help),
@@ -489,6 +665,19 @@ impl Command {
                     let v = p.value().map_err(|e| usage(e.to_string()))?;
                     passive_stiffness = parse_pitch(&v.to_string_lossy())?;
                 }
+                Arg::Long("power") if self.aero => {
+                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    study.power = Some(parse_power(&v.to_string_lossy())?);
+                }
+                Arg::Long("recovery") if self.aero => {
+                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    study.recovery = Some(parse_recovery(&v.to_string_lossy())?);
+                }
+                Arg::Long("pitch-shape") if self.aero => {
+                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    study.pitch_shape = parse_shape(&v.to_string_lossy())?;
+                }
+                Arg::Long("design-pitch") if self.aero => study.design_pitch = true,
                 Arg::Long("seed") if self.aero => {
                     let v = p.value().map_err(|e| usage(e.to_string()))?;
                     let text = v.to_string_lossy();
@@ -524,7 +713,14 @@ impl Command {
         }
         let file = file.or_else(|| self.file_default.clone());
         let out_given = out.is_some();
-        let tag = run_tag(aero, &fidelity, passive_stiffness, None, seed);
+        let study_tag = study.tag();
+        let tag = run_tag(
+            aero,
+            &fidelity,
+            passive_stiffness,
+            study_tag.as_deref(),
+            seed,
+        );
         let out = out.unwrap_or_else(|| self.default_out(file.as_deref(), quick, tag));
         let args = RunArgs {
             out,
@@ -537,6 +733,7 @@ impl Command {
             out_given,
             seed,
             passive_stiffness,
+            study,
         };
         // Choices that no run can use together (a passive pitch with the
         // quasi-steady or 3-D model) are refused here, before an example

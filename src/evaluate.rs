@@ -4,7 +4,7 @@
 
 use linkage_fem::{Cycle, CycleOutcome, SimOptions, simulate};
 use serde::{Deserialize, Serialize};
-use uvlm2d::{FruitFlyPitch, Hover, PitchProfile, PitchRotation, SampledSweep, SolverConfig};
+use uvlm2d::{Hover, PitchProfile, PitchRotation, SampledSweep, SolverConfig};
 use uvlm3d::{FlappingAngles, Motion, Pose};
 use wing_power::quasi_steady::{PitchSweepSamples, QuasiSteadyModel};
 use wing_power::{CycleSamples, CycleSummary, Flapping, PowerAccounting, WingModel};
@@ -15,6 +15,7 @@ use std::sync::Arc;
 use crate::drive_power;
 use crate::error::FlapError;
 use crate::pitch::{PitchModel, StiffnessVariable, StopVariable};
+use crate::prescribed::{PitchShape, PrescribedPitch, ShapeVariables};
 use crate::space::DesignSpace;
 use crate::topology::{P2, Topology};
 
@@ -182,6 +183,16 @@ pub struct EvaluatorConfig {
     /// `None`: the stops of `pitch_model` for every design.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stop_design: Option<StopVariable>,
+    /// The prescribed pitch's shape (the fruit fly's, the paper's, by
+    /// default; left out of the saved settings then). A passive pitch
+    /// ignores it.
+    #[serde(default, skip_serializing_if = "PitchShape::is_fruit_fly")]
+    pub pitch_shape: PitchShape,
+    /// The prescribed pitch's levers that are design variables (their
+    /// entries follow the hinge's, [`Evaluator::design_names`]); `None`:
+    /// `pitch_shape` for every design.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shape_design: Option<ShapeVariables>,
 }
 
 impl EvaluatorConfig {
@@ -206,6 +217,8 @@ impl EvaluatorConfig {
             pitch_model: PitchModel::Prescribed,
             pitch_design: None,
             stop_design: None,
+            pitch_shape: PitchShape::FruitFly,
+            shape_design: None,
         }
     }
 }
@@ -357,6 +370,15 @@ impl Evaluator {
             config.pitch_design.as_ref(),
             config.frequency,
         )?;
+        config.pitch_shape.validate()?;
+        if let Some(v) = &config.shape_design {
+            if !config.pitch_model.is_prescribed() {
+                return Err(FlapError::Config(
+                    "the prescribed pitch's shape is a design variable only with a prescribed pitch (a passive wing's pitch follows from its hinge and stops)".into(),
+                ));
+            }
+            v.validate(&config.pitch_shape)?;
+        }
         Ok(Self { space, config })
     }
 
@@ -469,13 +491,15 @@ impl Evaluator {
         &self,
         cycle: &Cycle,
         phi0: f64,
-    ) -> Result<Hover<SampledSweep, FruitFlyPitch>, FlapError> {
+    ) -> Result<Hover<SampledSweep, PrescribedPitch>, FlapError> {
         let (period, samples) = self.sweep_samples(cycle, phi0)?;
-        Ok(Hover::from_sweep_samples(
-            period,
-            &samples,
-            self.config.pitch,
-        )?)
+        let sweep = SampledSweep::new(period, &samples)?;
+        let (up, down) = sweep.reversals()?;
+        let pitch = self
+            .config
+            .pitch_shape
+            .profile(self.config.pitch, up, down)?;
+        Ok(Hover::new(sweep, pitch))
     }
 
     /// The representative chord's inertia about a pitch axis `pivot`
@@ -507,7 +531,7 @@ impl Evaluator {
         &self,
         cycle: &Cycle,
         phi0: f64,
-    ) -> Result<StrokeMotion<Hover<SampledSweep, FruitFlyPitch>>, FlapError> {
+    ) -> Result<StrokeMotion<Hover<SampledSweep, PrescribedPitch>>, FlapError> {
         let kin = self.hover_kinematics(cycle, phi0)?;
         self.stroke_motion_of(kin, phi0)
     }
@@ -653,7 +677,7 @@ impl Evaluator {
                     alpha: v.alpha.to_vec(),
                     c_l: v.c_l.to_vec(),
                     c_h: v.c_h.to_vec(),
-                    pitch_power: pitch_power,
+                    pitch_power,
                 }
             }
             AeroModel::QuasiSteady | AeroModel::Uvlm3d(_) if !c.pitch_model.is_prescribed() => {
@@ -769,6 +793,7 @@ impl Evaluator {
         self.space.design_len()
             + usize::from(self.config.pitch_design.is_some())
             + usize::from(self.config.stop_design.is_some())
+            + self.config.shape_design.map_or(0, |v| v.len())
     }
 
     /// Names of the design vector's entries.
@@ -780,6 +805,9 @@ impl Evaluator {
         if self.config.stop_design.is_some() {
             n.push(HINGE_STOP_NAME.into());
         }
+        if let Some(v) = &self.config.shape_design {
+            n.extend(v.names());
+        }
         n
     }
 
@@ -789,7 +817,10 @@ impl Evaluator {
     /// geometric design vector.
     pub fn pitch_entries(&self) -> Vec<f64> {
         let PitchModel::Passive(h) = &self.config.pitch_model else {
-            return Vec::new();
+            return self
+                .config
+                .shape_design
+                .map_or_else(Vec::new, |v| v.entries(&self.config.pitch_shape));
         };
         let mut v = Vec::new();
         if let Some(k) = &self.config.pitch_design {
@@ -822,6 +853,12 @@ impl Evaluator {
         // Without pitch variables every design has the configured hinge: no
         // copy on the search's hot path.
         let (stiffness, stop) = (&self.config.pitch_design, &self.config.stop_design);
+        if let Some(v) = &self.config.shape_design {
+            // The constructor refused shape variables with a passive pitch.
+            let mut e = self.clone();
+            e.config.pitch_shape = v.apply(&self.config.pitch_shape, &x[self.space.design_len()..]);
+            return Ok(Cow::Owned(e));
+        }
         if stiffness.is_none() && stop.is_none() {
             return Ok(Cow::Borrowed(self));
         }
@@ -1034,7 +1071,7 @@ pub fn quasi_steady_mean_lift(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use uvlm2d::SinusoidalSweep;
+    use uvlm2d::{FruitFlyPitch, SinusoidalSweep};
 
     fn sinusoidal(phi0: f64) -> StrokeMotion<Hover<SinusoidalSweep, FruitFlyPitch>> {
         let g = WingModel::paper();

@@ -70,6 +70,7 @@ pub mod kinematics;
 pub mod output;
 pub mod pitch;
 pub mod plot;
+pub mod prescribed;
 pub mod progress;
 pub mod report;
 pub mod space;

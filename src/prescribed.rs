@@ -95,8 +95,14 @@ impl PitchShape {
                 duration,
                 advance,
             } => PrescribedPitch::Rotation(
-                RotationPitch::with_reversals(midstroke_deg.to_radians(), duration, advance, up, down)
-                    .map_err(cfg)?,
+                RotationPitch::with_reversals(
+                    midstroke_deg.to_radians(),
+                    duration,
+                    advance,
+                    up,
+                    down,
+                )
+                .map_err(cfg)?,
             ),
         })
     }
@@ -205,14 +211,27 @@ impl ShapeVariables {
         [self.midstroke_deg, self.duration, self.advance]
     }
 
+    /// Bounds of the design entries, in order.
+    pub fn bounds(&self) -> Vec<(f64, f64)> {
+        self.slots()
+            .iter()
+            .flatten()
+            .map(|b| (b.min, b.max))
+            .collect()
+    }
+
     /// Names of the design entries.
     pub fn names(&self) -> Vec<String> {
-        [PITCH_MIDSTROKE_NAME, PITCH_DURATION_NAME, PITCH_ADVANCE_NAME]
-            .iter()
-            .zip(self.slots())
-            .filter(|(_, b)| b.is_some())
-            .map(|(n, _)| (*n).to_string())
-            .collect()
+        [
+            PITCH_MIDSTROKE_NAME,
+            PITCH_DURATION_NAME,
+            PITCH_ADVANCE_NAME,
+        ]
+        .iter()
+        .zip(self.slots())
+        .filter(|(_, b)| b.is_some())
+        .map(|(n, _)| (*n).to_string())
+        .collect()
     }
 
     /// Checks the bounds and that `shape` has the levers they vary.

@@ -39,6 +39,7 @@ use crate::evaluate::{
 };
 use crate::output::{Fingerprint, RunDir, Table, csv_float};
 use crate::pitch::PitchModel;
+use crate::prescribed::{PitchShape, ShapeVariables};
 use crate::progress::{ProgressMode, Stage};
 use std::sync::Arc;
 
@@ -111,6 +112,14 @@ pub struct WorkflowConfig {
     /// sweep's, so runs from before the option resume.
     #[serde(default, skip_serializing_if = "wing_power::PowerAccounting::is_sweep")]
     pub power_accounting: wing_power::PowerAccounting,
+    /// The prescribed pitch's shape (the paper's fruit-fly profile by
+    /// default; left out of the saved settings then).
+    #[serde(default, skip_serializing_if = "PitchShape::is_fruit_fly")]
+    pub pitch_shape: PitchShape,
+    /// The prescribed pitch's levers searched beside the linkage (mid-stroke
+    /// angle, rotation duration and advance); left out when not set.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shape_design: Option<ShapeVariables>,
 }
 
 fn is_plain_mean(p: &wing_power::PowerMean) -> bool {
@@ -143,6 +152,8 @@ impl WorkflowConfig {
             stop_design: None,
             power_mean: wing_power::PowerMean::Plain,
             power_accounting: wing_power::PowerAccounting::Sweep,
+            pitch_shape: PitchShape::FruitFly,
+            shape_design: None,
         }
     }
 
@@ -194,6 +205,30 @@ impl WorkflowConfig {
         }
         if let Some(v) = &self.stop_design {
             v.validate()?;
+        }
+        if !self.pitch_model.is_prescribed() && self.power_accounting.is_sweep() {
+            // The saved settings must say what the numbers are: a passive
+            // run is judged by the total power, and a run directory from
+            // before that accounting (which said nothing) must not resume
+            // into it.
+            return Err(FlapError::Config(
+                "a passive pitch is judged by the total power (the drive pays the pitch through the pivot): set power_accounting to Total (--power total)".into(),
+            ));
+        }
+        if !self.power_accounting.is_sweep() && !matches!(self.aero, AeroModel::Uvlm(_)) {
+            return Err(FlapError::Config(
+                "the total power (sweep and pitch) needs the pitch moment of the 2-D UVLM (--aero suction or shedding)".into(),
+            ));
+        }
+        self.power_mean.validate()?;
+        self.pitch_shape.validate()?;
+        if let Some(v) = &self.shape_design {
+            if !self.pitch_model.is_prescribed() {
+                return Err(FlapError::Config(
+                    "the prescribed pitch's shape is a design variable only with a prescribed pitch".into(),
+                ));
+            }
+            v.validate(&self.pitch_shape)?;
         }
         Ok(())
     }
@@ -752,14 +787,6 @@ pub fn run_space(
     config: &WorkflowConfig,
     dir: &RunDir,
 ) -> Result<WorkflowResult, FlapError> {
-    if !config.pitch_model.is_prescribed() && config.power_accounting.is_sweep() {
-        // The saved settings must say what the numbers are: a passive run is
-        // judged by the total power, and a run directory from before that
-        // accounting (which said nothing) must not resume into it.
-        return Err(FlapError::Config(
-            "a passive pitch is judged by the total power (the drive pays the pitch through the pivot): set power_accounting to Total".into(),
-        ));
-    }
     // Settings no run can use are refused before the directory is claimed:
     // no fingerprint or config file for a run that never starts.
     config.validate()?;
@@ -782,6 +809,8 @@ pub fn run_space(
     ecfg.pitch_model = config.pitch_model.clone();
     ecfg.pitch_design = config.pitch_design;
     ecfg.stop_design = config.stop_design;
+    ecfg.pitch_shape = config.pitch_shape;
+    ecfg.shape_design = config.shape_design;
     if !is_plain_mean(&config.power_mean) || !config.power_accounting.is_sweep() {
         ecfg.wing = wing_power::WingModel::builder()
             .power_mean(config.power_mean)

@@ -39,6 +39,12 @@ pub fn design_bounds(evaluator: &Evaluator) -> Vec<(f64, f64)> {
         })
         .chain(evaluator.config().pitch_design.map(|v| v.bounds()))
         .chain(evaluator.config().stop_design.map(|v| v.bounds()))
+        .chain(
+            evaluator
+                .config()
+                .shape_design
+                .map_or_else(Vec::new, |v| v.bounds()),
+        )
         .collect()
 }
 

@@ -1250,7 +1250,17 @@ mod tests {
     #[test]
     fn the_stop_contact_restitution_matches_a_direct_integration() {
         for zeta in [
-            1e-3, 0.05, 0.2, 0.5, 0.7071, 0.9, 0.999, 1.0, 1.2, 3.0, 10.0,
+            1e-3,
+            0.05,
+            0.2,
+            0.5,
+            std::f64::consts::FRAC_1_SQRT_2,
+            0.9,
+            0.999,
+            1.0,
+            1.2,
+            3.0,
+            10.0,
         ] {
             let (closed, direct) = (Stopper::restitution(zeta), integrated_restitution(zeta));
             assert!(
