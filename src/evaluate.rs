@@ -140,6 +140,12 @@ pub const LIFT_TOLERANCE: f64 = 1e-3;
 /// Most solves [`Evaluator::aero_for_lift`] spends beyond the first.
 pub const LIFT_ITERATIONS: usize = 8;
 
+/// How far from the target lift [`Evaluator::aero_for_lift`]'s closest
+/// solve may be when its iteration does not reach [`LIFT_TOLERANCE`]
+/// (relative): the final f² rescaling then changes the hinge's effective
+/// stiffness by at most 3 %.
+pub const LIFT_FALLBACK: f64 = 0.03;
+
 /// Names of the six constraints, in the order of [`Constraints::values`].
 pub const CONSTRAINT_NAMES: [&str; 6] = ["link_ratio", "grashof", "qrr", "amplitude", "fti", "box"];
 
@@ -594,9 +600,11 @@ impl Evaluator {
         };
         let (mut f, mut a) = (self.config.frequency, first);
         let mut l = lift(&a)?;
+        let miss = |l: f64| (l / target_lift - 1.0).abs();
         let mut slope = 2.0;
+        let mut best: Option<Aero> = None;
         for _ in 0..LIFT_ITERATIONS {
-            if (l / target_lift - 1.0).abs() <= LIFT_TOLERANCE {
+            if miss(l) <= LIFT_TOLERANCE {
                 return Ok(a);
             }
             let f_next = f * (target_lift / l).powf(1.0 / slope);
@@ -609,14 +617,30 @@ impl Evaluator {
             if p.is_finite() {
                 slope = p.clamp(0.5, 6.0);
             }
+            if best
+                .as_ref()
+                .is_none_or(|b| miss(b.summary.mean_lift) > miss(l))
+            {
+                best = Some(a);
+            }
             (f, a, l) = (f_next, next, l_next);
         }
-        if (l / target_lift - 1.0).abs() <= LIFT_TOLERANCE {
-            return Ok(a);
+        if best
+            .as_ref()
+            .is_none_or(|b| miss(b.summary.mean_lift) > miss(l))
+        {
+            best = Some(a);
         }
-        Err(FlapError::Evaluation(format!(
-            "no frequency found that flies the passive wing at {target_lift} N within {LIFT_ITERATIONS} solves (last {f:.3} Hz: {l} N)"
-        )))
+        // A lift that varies irregularly with the frequency (the shedding
+        // model's hover wake) need not reach the tolerance: the closest
+        // solve stands if it is within LIFT_FALLBACK, its rescaling then
+        // moving the hinge's effective stiffness by at most that much.
+        match best {
+            Some(b) if miss(b.summary.mean_lift) <= LIFT_FALLBACK => Ok(b),
+            _ => Err(FlapError::Evaluation(format!(
+                "no frequency found that flies the passive wing at {target_lift} N within {LIFT_ITERATIONS} solves (last {f:.3} Hz: {l} N)"
+            ))),
+        }
     }
 
     /// Lift, power and torque of a simulated cycle at `frequency` (Hz).
