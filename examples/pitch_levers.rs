@@ -111,9 +111,13 @@ fn pitch_of(base: &EvaluatorConfig, r: &WorkflowResult, x: &[f64]) -> EvaluatorC
     c
 }
 
-fn fly(c: EvaluatorConfig, layout: &[flapmech::topology::P2]) -> Result<Flown, FlapError> {
+fn fly(
+    t: Topology,
+    c: EvaluatorConfig,
+    layout: &[flapmech::topology::P2],
+) -> Result<Flown, FlapError> {
     let target = units::gram_force_to_newtons(120.0);
-    let ev = Evaluator::new(Topology::D, c)?;
+    let ev = Evaluator::new(t, c)?;
     let (cycle, k) = ev.kinematics(layout)?;
     let first = ev.aero(&cycle, k.phi0)?;
     let a = ev.aero_for_lift(&cycle, k.phi0, target, first)?;
@@ -139,25 +143,42 @@ fn levers(args: RunArgs) -> Result<(), FlapError> {
     } else {
         std::path::PathBuf::from("results")
     };
+    let mut text = String::new();
+    for t in Topology::ALL {
+        text.push_str(&topology_levers(t, &args, &runs_in)?);
+        // Written as each topology finishes: a long run loses nothing.
+        root.write_text("levers.md", &text)?;
+    }
+    println!("{text}");
+    println!("written to {}", root.file("levers.md").display());
+    Ok(())
+}
+
+fn topology_levers(
+    t: Topology,
+    args: &RunArgs,
+    runs_in: &std::path::Path,
+) -> Result<String, FlapError> {
     let mut results = Vec::new();
     for name in ["fixed", "kinematics", "passive"] {
-        let config = study(&args, name);
+        let config = study(args, name);
+        let tag = format!("{}-{name}", t.label());
         let dir = RunDir::create(args.workflow_dir(
-            &runs_in,
+            runs_in,
             "pitch_levers",
             &config.fidelity,
             None,
-            Some(name),
+            Some(&tag),
         ))?
         .fresh(args.fresh);
-        eprintln!("{name}: {}", dir.path().display());
-        let r = run(Topology::D, &config, &dir)?;
+        eprintln!("{tag}: {}", dir.path().display());
+        let r = run(t, &config, &dir)?;
         write_report(&dir, &r)?;
         results.push(r);
     }
-    let b = Baseline::shipped(Topology::D);
-    let mut base = EvaluatorConfig::paper(Topology::D, b.region());
-    base.aero = study(&args, "fixed").aero;
+    let b = Baseline::shipped(t);
+    let mut base = EvaluatorConfig::paper(t, b.region());
+    base.aero = study(args, "fixed").aero;
     base.wing = WingModel::builder()
         .power_accounting(PowerAccounting::Total)
         .build()?;
@@ -208,20 +229,23 @@ fn levers(args: RunArgs) -> Result<(), FlapError> {
     }
     let mut rows = Vec::new();
     for (name, c, layout) in &designs {
-        rows.push((name.clone(), fly(c.clone(), layout)?));
+        rows.push((name.clone(), fly(t, c.clone(), layout)?));
     }
-    let mut text = table(&rows, &results, &args);
-    text.push_str(&other_models(&designs, args.quick)?);
-    root.write_text("levers.md", &text)?;
-    println!("{text}");
-    println!("written to {}", root.file("levers.md").display());
-    Ok(())
+    let mut text = table(t, &rows, &results, args);
+    text.push_str(&other_models(t, &designs, args.quick)?);
+    Ok(text)
 }
 
-fn table(rows: &[(String, Flown)], results: &[WorkflowResult], args: &RunArgs) -> String {
+fn table(
+    topology: Topology,
+    rows: &[(String, Flown)],
+    results: &[WorkflowResult],
+    args: &RunArgs,
+) -> String {
     let r0 = &rows[0].1;
     let mut t = format!(
-        "D at 120 gf per wing, total power (sweep and pitch), model `{:?}`{}.\n\n",
+        "## {topology}\n\n{} at 120 gf per wing, total power (sweep and pitch), model `{:?}`{}.\n\n",
+        topology.label(),
         args.aero,
         if args.quick { ", quick budgets" } else { "" }
     );
@@ -243,7 +267,7 @@ fn table(rows: &[(String, Flown)], results: &[WorkflowResult], args: &RunArgs) -
     }
     t.push_str("\nSelected designs' pitch entries:\n\n");
     for (r, name) in results.iter().zip(["fixed", "kinematics", "passive"]) {
-        let n = Topology::D.design_len();
+        let n = topology.design_len();
         if let Some(i) = r.selected {
             let d = &r.pareto[i];
             let entries: Vec<String> = r.design_names[n..]
@@ -294,6 +318,7 @@ fn robofly_power(deg: f64) -> f64 {
 /// pitch moment; prescribed pitch only) and the robofly's steady fits at
 /// their translational angle.
 fn other_models(
+    t: Topology,
     designs: &[(String, EvaluatorConfig, Vec<flapmech::topology::P2>)],
     quick: bool,
 ) -> Result<String, FlapError> {
@@ -321,9 +346,9 @@ fn other_models(
     };
     let mut rows = Vec::new();
     for (name, c, layout) in designs {
-        let shed = fly(shedding(c), layout)?.plain;
+        let shed = fly(t, shedding(c), layout)?.plain;
         let qs = if c.pitch_model.is_prescribed() {
-            Some(fly(quasi(c)?, layout)?.plain)
+            Some(fly(t, quasi(c)?, layout)?.plain)
         } else {
             None
         };

@@ -3,11 +3,14 @@
 //!
 //! With a passive hinge the mechanism drives the sweep only: the wing
 //! rotates at each reversal under its aerodynamic and inertial moments
-//! against the hinge spring, and stops hold the angle during translation.
-//! The sweep power and peak input torque are computed from the same sweep
-//! torque as with a prescribed pitch (the hinge exchanges energy with the
-//! wing, not with the mechanism), so P̄ and τ0 stay comparable between the
-//! two models.
+//! against the hinge spring, and stops (a contact of stated stiffness and
+//! restitution) hold the angle during translation. The drive still pays
+//! for the pitch, through the pivot: the chord's centre of mass, behind
+//! the pitch axis, couples the pitch into the sweep ([`crate::drive_power`]),
+//! so a passive design is judged by the total power
+//! (`wing_power::PowerAccounting::Total`), and flown for a target lift at
+//! its own frequency with its stiffness in N·m/rad
+//! ([`crate::evaluate::Evaluator::aero_for_lift`]).
 //!
 //! ```
 //! use flapmech::pitch::PassiveHinge;
@@ -332,8 +335,7 @@ impl PassiveHinge {
 /// plate held across the stroke (α = 90° within 0.1°, C̄_L below 0.004 for
 /// the D baseline, and a solve that goes non-finite for larger values such
 /// as 10³⁰ N·m/rad). Below r = 0.01 it holds 10⁻⁴ of them: the hinge is a
-/// free pivot, and with the stops' stiffness tied to the hinge's (200 k)
-/// the wing tumbles through its stops. The stiffness matters between
+/// free pivot, and on soft stops the wing tumbles through them. The stiffness matters between
 /// r ≈ 0.1 and r ≈ 10 (the D baseline's scan in the conventions); the range
 /// leaves a decade either side, so that it refuses slips of units or
 /// exponents, not designs.

@@ -367,9 +367,35 @@ pub fn no_feasible_design(r: &WorkflowResult) -> String {
     )
 }
 
-/// The pitch model of a run in words: the prescribed fruit-fly profile
-/// with its rotation timing, or the passive hinge with its values (and the
-/// pitch design variables, when there are any).
+/// How a run counts power: which parts (sweep, or sweep and pitch) and how
+/// much of the returned power the drive recovers.
+pub fn power_description(c: &crate::workflow::WorkflowConfig) -> String {
+    use wing_power::{PowerAccounting, PowerMean};
+    let parts = match c.power_accounting {
+        PowerAccounting::Total => {
+            "**total**, sweep and pitch: what the drive delivers (docs/conventions.md)"
+        }
+        _ => "the sweep's (the paper's Eq. power; the pitch's power is not counted)",
+    };
+    let mean = match c.power_mean {
+        PowerMean::Plain => {
+            "the plain cycle mean (the power the wing returns is recovered in full)".to_string()
+        }
+        PowerMean::PositivePart => {
+            "the mean of the positive part (none of the returned power is recovered)".to_string()
+        }
+        m => format!(
+            "the positive part plus {} of the returned power (recovered)",
+            m.recovery()
+        ),
+    };
+    format!("{parts}; {mean}")
+}
+
+/// The pitch model of a run in words: the prescribed profile (the fruit
+/// fly's with its rotation timing, scaled, or a rotation shape), or the
+/// passive hinge with its values (and the pitch design variables, when
+/// there are any).
 pub fn pitch_description(r: &WorkflowResult) -> String {
     use crate::pitch::PitchModel;
     let c = &r.config;
@@ -389,9 +415,29 @@ pub fn pitch_description(r: &WorkflowResult) -> String {
                     if a > 0.0 { "before" } else { "after" }
                 )
             };
-            format!(
-                "prescribed fruit-fly profile (the paper's; 40° from the stroke plane in translation), {timing}"
-            )
+            use crate::prescribed::PitchShape;
+            let shape = match c.pitch_shape {
+                PitchShape::Rotation {
+                    midstroke_deg,
+                    duration,
+                    advance,
+                } => format!(
+                    "prescribed: held at {midstroke_deg}° from the stroke plane in translation, smooth flips lasting {duration} of the period centred {advance} of the period before each stroke reversal"
+                ),
+                PitchShape::ScaledFruitFly { midstroke_deg } => format!(
+                    "prescribed fruit-fly profile scaled about 90° to {midstroke_deg}° from the stroke plane in translation, {timing}"
+                ),
+                _ => format!(
+                    "prescribed fruit-fly profile (the paper's; 40° from the stroke plane in translation), {timing}"
+                ),
+            };
+            match &c.shape_design {
+                Some(v) => format!(
+                    "{shape}; design variables: {} (the baseline's values are those above)",
+                    v.names().join(", ")
+                ),
+                None => shape,
+            }
         }
         PitchModel::Passive(h) => {
             let f = crate::evaluate::DESIGN_FREQUENCY_HZ;
@@ -486,6 +532,7 @@ pub fn markdown(r: &WorkflowResult) -> String {
         r.config.target_lift_gf
     );
     let _ = writeln!(s, "Pitch: {}.\n", pitch_description(r));
+    let _ = writeln!(s, "Power: {}.\n", power_description(&r.config));
     if let crate::workflow::Fidelity::Multi(m) = &r.config.fidelity {
         let _ = writeln!(
             s,

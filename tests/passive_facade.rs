@@ -150,6 +150,8 @@ fn a_quick_passive_workflow_runs_and_refuses_a_quasi_steady_screen() {
     };
     for part in [
         "Pitch: **passive**".to_string(),
+        "Power: **total**, sweep and pitch".into(),
+        "the plain cycle mean".into(),
         "stiffness 0.05 N·m/rad".into(),
         "at its leading edge".into(),
         format!("stops at {}°", flapmech::cli::PASSIVE_STOP_DEG),
