@@ -58,11 +58,7 @@ fn example_name(t: Topology) -> &'static str {
 fn check(args: RunArgs) -> Result<(), FlapError> {
     let root = RunDir::create(&args.out)?;
     // Without --out, the runs are the topology examples' own.
-    let runs_in = if args.out_given {
-        args.out.clone()
-    } else {
-        std::path::PathBuf::from("results")
-    };
+    let runs_in = args.runs_root();
     let mut table = String::from(
         "| topology | HV multi / full | saving % full → multi (Δ pp) | τ0 change % full → multi (Δ pp) | singular % front, full / multi (95 % Wilson) | singular % selected, full / multi | time s full / multi | agrees |\n|---|---|---|---|---|---|---|---|\n",
     );

@@ -66,11 +66,7 @@ fn main() -> std::process::ExitCode {
 
 fn compare(args: RunArgs) -> Result<(), FlapError> {
     let root = RunDir::create(&args.out)?;
-    let runs_in = if args.out_given {
-        args.out.clone()
-    } else {
-        std::path::PathBuf::from("results")
-    };
+    let runs_in = args.runs_root();
     let stiffness = args.passive_stiffness.unwrap_or(DEFAULT_HINGE_STIFFNESS);
     let mut results = Vec::new();
     // Prescribed; passive with the fixed hinge; the stiffness designed; the

@@ -138,11 +138,7 @@ fn fly(
 
 fn levers(args: RunArgs) -> Result<(), FlapError> {
     let root = RunDir::create(&args.out)?;
-    let runs_in = if args.out_given {
-        args.out.clone()
-    } else {
-        std::path::PathBuf::from("results")
-    };
+    let runs_in = args.runs_root();
     let mut text = String::new();
     for t in Topology::ALL {
         text.push_str(&topology_levers(t, &args, &runs_in)?);

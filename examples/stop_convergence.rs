@@ -25,6 +25,20 @@ fn main() -> std::process::ExitCode {
     .main(study)
 }
 
+/// One line of `stop_convergence.csv`.
+#[derive(serde::Serialize)]
+struct CsvRow {
+    stop_deg: f64,
+    stop_stiffness_nm_per_rad: f64,
+    restitution: f64,
+    time_divisor: usize,
+    c_l: f64,
+    power_w: f64,
+    positive_power_w: f64,
+    pitch_power_w: f64,
+    peak_torque_nm: f64,
+}
+
 /// One evaluated case.
 struct Row {
     stop_deg: f64,
@@ -102,9 +116,6 @@ fn study(args: RunArgs) -> Result<(), FlapError> {
     let mut md = String::from(
         "| stop | k_s (N·m/rad) | e | N_t | C̄_L | P̄ total (W) | P̄⁺ (W) | pitch share | τ0 (N·m) |\n|---|---|---|---|---|---|---|---|---|\n",
     );
-    let mut csv = String::from(
-        "stop_deg,stop_stiffness_nm_per_rad,restitution,time_divisor,c_l,power_w,positive_power_w,pitch_power_w,peak_torque_nm\n",
-    );
     for r in &rows {
         let s = &r.s;
         let _ = writeln!(
@@ -120,23 +131,24 @@ fn study(args: RunArgs) -> Result<(), FlapError> {
             100.0 * s.mean_pitch_power / s.mean_power,
             s.peak_input_torque
         );
-        let _ = writeln!(
-            csv,
-            "{},{},{},{},{:.6},{:.6},{:.6},{:.6},{:.6}",
-            r.stop_deg,
-            r.stiffness,
-            r.restitution,
-            r.divisor,
-            s.mean_lift_coefficient,
-            s.mean_power,
-            s.mean_positive_power,
-            s.mean_pitch_power,
-            s.peak_input_torque
-        );
     }
     println!("{md}");
     dir.write_text("stop_convergence.md", &md)?;
-    dir.write_text("stop_convergence.csv", &csv)?;
+    let csv: Vec<CsvRow> = rows
+        .iter()
+        .map(|r| CsvRow {
+            stop_deg: r.stop_deg,
+            stop_stiffness_nm_per_rad: r.stiffness,
+            restitution: r.restitution,
+            time_divisor: r.divisor,
+            c_l: r.s.mean_lift_coefficient,
+            power_w: r.s.mean_power,
+            positive_power_w: r.s.mean_positive_power,
+            pitch_power_w: r.s.mean_pitch_power,
+            peak_torque_nm: r.s.peak_input_torque,
+        })
+        .collect();
+    dir.write_csv("stop_convergence.csv", &csv)?;
     println!("wrote {}", dir.path().display());
     Ok(())
 }

@@ -410,11 +410,23 @@ pub fn parse_fidelity(text: &str) -> Result<crate::workflow::Fidelity, FlapError
 }
 
 impl RunArgs {
+    /// Where an example that runs several workflows keeps them: `--out`
+    /// when given (the runs go below it), else `results/` (each run in its
+    /// own default-named directory there, so the single-workflow examples
+    /// resume them).
+    pub fn runs_root(&self) -> PathBuf {
+        if self.out_given {
+            self.out.clone()
+        } else {
+            PathBuf::from("results")
+        }
+    }
+
     /// Where the workflow example `example` (e.g. `deng_pareto`) keeps its
     /// default run for these arguments with `fidelity`, `passive_stiffness`
-    /// and an `extra` word in place of the parsed ones, under `root`: how
-    /// an example that runs several workflows finds the runs the topology
-    /// examples made.
+    /// and an `extra` word in place of the parsed ones, under `root` (see
+    /// [`RunArgs::runs_root`]): how an example that runs several workflows
+    /// finds the runs the topology examples made.
     pub fn workflow_dir(
         &self,
         root: &std::path::Path,

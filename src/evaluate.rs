@@ -376,15 +376,11 @@ impl Evaluator {
             config.pitch_design.as_ref(),
             config.frequency,
         )?;
-        config.pitch_shape.validate()?;
-        if let Some(v) = &config.shape_design {
-            if !config.pitch_model.is_prescribed() {
-                return Err(FlapError::Config(
-                    "the prescribed pitch's shape is a design variable only with a prescribed pitch (a passive wing's pitch follows from its hinge and stops)".into(),
-                ));
-            }
-            v.validate(&config.pitch_shape)?;
-        }
+        ShapeVariables::check_config(
+            config.shape_design.as_ref(),
+            &config.pitch_shape,
+            &config.pitch_model,
+        )?;
         Ok(Self { space, config })
     }
 

@@ -264,6 +264,28 @@ impl ShapeVariables {
         Ok(())
     }
 
+    /// Checks a configuration's shape and its optional design variables for
+    /// the pitch model they go with: the shape's values, the variables'
+    /// bounds, and no shape variables with a passive pitch (its pitch
+    /// follows from its hinge and stops).
+    ///
+    /// # Errors
+    /// [`FlapError::Config`] saying what is wrong.
+    pub fn check_config(
+        vars: Option<&Self>,
+        shape: &PitchShape,
+        pitch: &crate::pitch::PitchModel,
+    ) -> Result<(), FlapError> {
+        shape.validate()?;
+        let Some(v) = vars else { return Ok(()) };
+        if !pitch.is_prescribed() {
+            return Err(FlapError::Config(
+                "the prescribed pitch's shape is a design variable only with a prescribed pitch (a passive wing's pitch follows from its hinge and stops)".into(),
+            ));
+        }
+        v.validate(shape)
+    }
+
     /// The design entries of `shape` (clamped into the bounds).
     pub fn entries(&self, shape: &PitchShape) -> Vec<f64> {
         let (m, d, a) = match *shape {

@@ -221,15 +221,11 @@ impl WorkflowConfig {
             ));
         }
         self.power_mean.validate()?;
-        self.pitch_shape.validate()?;
-        if let Some(v) = &self.shape_design {
-            if !self.pitch_model.is_prescribed() {
-                return Err(FlapError::Config(
-                    "the prescribed pitch's shape is a design variable only with a prescribed pitch".into(),
-                ));
-            }
-            v.validate(&self.pitch_shape)?;
-        }
+        ShapeVariables::check_config(
+            self.shape_design.as_ref(),
+            &self.pitch_shape,
+            &self.pitch_model,
+        )?;
         Ok(())
     }
 

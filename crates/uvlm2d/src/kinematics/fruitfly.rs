@@ -115,13 +115,7 @@ impl FruitFlyPitch {
     /// (1 − cos 2πΔ)/2π, Δ = fraction of the period spent moving in +X).
     pub fn with_reversals(rotation: PitchRotation, up: f64, down: f64) -> Result<Self, UvlmError> {
         let err = |reason| UvlmError::InvalidReversals { up, down, reason };
-        if !((0.0..1.0).contains(&up) && (0.0..1.0).contains(&down)) {
-            return Err(err("fractions must lie in [0, 1)"));
-        }
-        let delta = (down - up).rem_euclid(1.0);
-        if delta == 0.0 {
-            return Err(err("the two reversals coincide"));
-        }
+        let delta = super::half_stroke_share(up, down)?;
         let denom = 1.0 - (TAU * delta).cos();
         let stretch = (0.5 - delta) / denom;
         // q'(p) = 1 + 2πB sin(2π(p − up)) must stay positive.

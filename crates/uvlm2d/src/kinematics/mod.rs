@@ -27,6 +27,22 @@ pub use ramp::PitchRamp;
 pub use rotation::RotationPitch;
 pub use spline::PeriodicSpline;
 
+/// The share Δ of the period spent moving in +X between the reversal
+/// fractions `up` (Ω̃ turns positive) and `down` (Ω̃ turns negative), after
+/// checking both lie in [0, 1) and differ: the pitch profiles tied to a
+/// sampled sweep's reversals share this check.
+pub(crate) fn half_stroke_share(up: f64, down: f64) -> Result<f64, crate::UvlmError> {
+    let err = |reason| crate::UvlmError::InvalidReversals { up, down, reason };
+    if !((0.0..1.0).contains(&up) && (0.0..1.0).contains(&down)) {
+        return Err(err("fractions must lie in [0, 1)"));
+    }
+    let delta = (down - up).rem_euclid(1.0);
+    if delta == 0.0 {
+        return Err(err("the two reversals coincide"));
+    }
+    Ok(delta)
+}
+
 /// State of the chord at one instant, all in the inertial frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct KinematicState {

@@ -76,14 +76,7 @@ impl RotationPitch {
         up: f64,
         down: f64,
     ) -> Result<Self, UvlmError> {
-        let err = |reason| UvlmError::InvalidReversals { up, down, reason };
-        if !((0.0..1.0).contains(&up) && (0.0..1.0).contains(&down)) {
-            return Err(err("fractions must lie in [0, 1)"));
-        }
-        let delta = (down - up).rem_euclid(1.0);
-        if delta == 0.0 {
-            return Err(err("the two reversals coincide"));
-        }
+        let delta = super::half_stroke_share(up, down)?;
         let bad = |name, value, reason| UvlmError::InvalidParameter {
             name,
             value,
