@@ -33,11 +33,8 @@ use flapmech::wing_power::{PowerAccounting, PowerMean};
 use flapmech::workflow::{DesignRecord, Fidelity, WorkflowResult, front_hypervolume, run};
 
 /// Bounds of the hinge stiffness as a design variable, N·m/rad: a decade
-/// either side of the default 0.05.
-const STIFFNESS: StiffnessVariable = StiffnessVariable {
-    min: 0.005,
-    max: 0.5,
-};
+/// either side of the default 0.05 (the command line's `--design-pitch`).
+const STIFFNESS: StiffnessVariable = flapmech::cli::DESIGN_STIFFNESS;
 
 /// Bounds of the stop angle as a design variable, degrees from the stroke
 /// plane: the translational angles of attack of hovering insects and the
@@ -50,10 +47,7 @@ const STOP: StopVariable = StopVariable {
 /// The wider stop range of the last study, which judges designs by the
 /// positive part of the power (a drive that cannot take energy back): the
 /// study with [`STOP`] and the plain mean went to its 25° bound.
-const STOP_WIDE: StopVariable = StopVariable {
-    min_deg: 10.0,
-    max_deg: 60.0,
-};
+const STOP_WIDE: StopVariable = flapmech::cli::DESIGN_STOP;
 
 fn main() -> std::process::ExitCode {
     Command::new(

@@ -122,8 +122,17 @@ fn check_accounting(config: &mut EvaluatorConfig) -> Result<(), FlapError> {
             .power_accounting(PowerAccounting::Total)
             .build()?;
     }
-    let total = config.wing.power_accounting() == PowerAccounting::Total;
-    if total && !matches!(config.aero, AeroModel::Uvlm(_)) {
+    check_total_power(&config.aero, config.wing.power_accounting())
+}
+
+/// Refuses the total power (sweep and pitch) with a model that gives no
+/// pitch moment.
+///
+/// # Errors
+/// [`FlapError::Config`] for [`PowerAccounting::Total`] with the
+/// quasi-steady or 3-D model.
+pub fn check_total_power(aero: &AeroModel, accounting: PowerAccounting) -> Result<(), FlapError> {
+    if accounting == PowerAccounting::Total && !matches!(aero, AeroModel::Uvlm(_)) {
         return Err(FlapError::Config(
             "the total power (sweep and pitch) needs the pitch moment of the 2-D UVLM (--aero suction or shedding); the quasi-steady and 3-D models give the sweep's power only".into(),
         ));
@@ -594,14 +603,14 @@ impl Evaluator {
                 )))
             }
         };
-        let (mut f, mut a) = (self.config.frequency, first);
-        let mut l = lift(&a)?;
-        let miss = |l: f64| (l / target_lift - 1.0).abs();
+        let miss = |a: &Aero| (a.summary.mean_lift / target_lift - 1.0).abs();
+        // The secant walks from the latest solve; the closest one is kept.
+        let (mut f, mut l) = (self.config.frequency, lift(&first)?);
+        let mut best = first;
         let mut slope = 2.0;
-        let mut best: Option<Aero> = None;
         for _ in 0..LIFT_ITERATIONS {
-            if miss(l) <= LIFT_TOLERANCE {
-                return Ok(a);
+            if miss(&best) <= LIFT_TOLERANCE {
+                return Ok(best);
             }
             let f_next = f * (target_lift / l).powf(1.0 / slope);
             let next = self.aero_at(cycle, phi0, f_next)?;
@@ -613,30 +622,21 @@ impl Evaluator {
             if p.is_finite() {
                 slope = p.clamp(0.5, 6.0);
             }
-            if best
-                .as_ref()
-                .is_none_or(|b| miss(b.summary.mean_lift) > miss(l))
-            {
-                best = Some(a);
+            (f, l) = (f_next, l_next);
+            if miss(&next) < miss(&best) {
+                best = next;
             }
-            (f, a, l) = (f_next, next, l_next);
-        }
-        if best
-            .as_ref()
-            .is_none_or(|b| miss(b.summary.mean_lift) > miss(l))
-        {
-            best = Some(a);
         }
         // A lift that varies irregularly with the frequency (the shedding
         // model's hover wake) need not reach the tolerance: the closest
         // solve stands if it is within LIFT_FALLBACK, its rescaling then
         // moving the hinge's effective stiffness by at most that much.
-        match best {
-            Some(b) if miss(b.summary.mean_lift) <= LIFT_FALLBACK => Ok(b),
-            _ => Err(FlapError::Evaluation(format!(
-                "no frequency found that flies the passive wing at {target_lift} N within {LIFT_ITERATIONS} solves (last {f:.3} Hz: {l} N)"
-            ))),
+        if miss(&best) <= LIFT_FALLBACK {
+            return Ok(best);
         }
+        Err(FlapError::Evaluation(format!(
+            "no frequency found that flies the passive wing at {target_lift} N within {LIFT_ITERATIONS} solves (last {f:.3} Hz: {l} N)"
+        )))
     }
 
     /// Lift, power and torque of a simulated cycle at `frequency` (Hz).
@@ -781,12 +781,27 @@ impl Evaluator {
     /// [`DesignEvaluation::aero_error`] instead of failing. Only a
     /// mechanism that cannot be simulated at all is an error.
     pub fn evaluate_layout_lenient(&self, layout: &[P2]) -> Result<DesignEvaluation, FlapError> {
+        self.evaluate_layout_keeping(layout, |e| Ok(e.to_string()))
+    }
+
+    /// Like [`Evaluator::evaluate_layout_lenient`], with `keep` deciding
+    /// what an aerodynamic error becomes: the reason kept in
+    /// [`DesignEvaluation::aero_error`] (`Ok`), or the error that stops
+    /// the evaluation (`Err`).
+    ///
+    /// # Errors
+    /// A mechanism that cannot be simulated, or what `keep` returns.
+    pub fn evaluate_layout_keeping(
+        &self,
+        layout: &[P2],
+        keep: impl FnOnce(FlapError) -> Result<String, FlapError>,
+    ) -> Result<DesignEvaluation, FlapError> {
         let (cycle, kin) = self.kinematics(layout)?;
         let constraints = self.constraints(&kin);
         let (aero, aero_error) = if kin.outcome.is_ok() {
             match self.aero(&cycle, kin.phi0) {
                 Ok(a) => (Some(a), None),
-                Err(e) => (None, Some(e.to_string())),
+                Err(e) => (None, Some(keep(e)?)),
             }
         } else {
             (

@@ -215,11 +215,7 @@ impl WorkflowConfig {
                 "a passive pitch is judged by the total power (the drive pays the pitch through the pivot): set power_accounting to Total (--power total)".into(),
             ));
         }
-        if !self.power_accounting.is_sweep() && !matches!(self.aero, AeroModel::Uvlm(_)) {
-            return Err(FlapError::Config(
-                "the total power (sweep and pitch) needs the pitch moment of the 2-D UVLM (--aero suction or shedding)".into(),
-            ));
-        }
+        crate::evaluate::check_total_power(&self.aero, self.power_accounting)?;
         self.power_mean.validate()?;
         ShapeVariables::check_config(
             self.shape_design.as_ref(),
@@ -470,38 +466,22 @@ fn evaluate_baseline(
             "the {label}'s aerodynamics failed ({why}); every design is evaluated with the same aerodynamic model and pitch, so the run stops before the search: check the model and pitch settings (--aero, --pitch)"
         ))
     };
-    let (cycle, kinematics) = evaluator.kinematics(layout)?;
-    let constraints = evaluator.constraints(&kinematics);
-    let (aero, aero_error) = if kinematics.outcome.is_ok() {
-        match evaluator.aero(&cycle, kinematics.phi0) {
-            Ok(a) => {
-                if let Err(e) = check_usable(&a.summary) {
-                    return Err(stop(match e {
-                        FlapError::Evaluation(m) => m,
-                        other => other.to_string(),
-                    }));
-                }
-                (Some(a), None)
-            }
-            Err(e) if solve_failed(&e) => return Err(stop(e.to_string())),
-            Err(e) => (None, Some(e.to_string())),
+    let d = evaluator.evaluate_layout_keeping(layout, |e| {
+        if solve_failed(&e) {
+            Err(stop(e.to_string()))
+        } else {
+            Ok(e.to_string())
         }
-    } else {
-        (
-            None,
-            Some(format!(
-                "the mechanism does not complete a regular cycle ({})",
-                kinematics.outcome
-            )),
-        )
-    };
-    Ok(DesignEvaluation {
-        layout: layout.to_vec(),
-        kinematics,
-        constraints,
-        aero,
-        aero_error,
-    })
+    })?;
+    if let Some(a) = &d.aero
+        && let Err(e) = check_usable(&a.summary)
+    {
+        return Err(stop(match e {
+            FlapError::Evaluation(m) => m,
+            other => other.to_string(),
+        }));
+    }
+    Ok(d)
 }
 
 /// Whether an aerodynamic error is the solve failing (a solution that

@@ -17,8 +17,9 @@
 //! * C_M,inertial = S̃ (a_z cos α − a_x sin α): the chord's static moment
 //!   S̃ = m x_cg (centre of mass x_cg behind the pivot, towards the trailing
 //!   edge) under the pivot's acceleration (a_x, a_z) = (Ω̃', dw/dt̃ + z̈);
-//! * C_M,stop: an optional [`Stopper`], a stiff penalty beyond the angle
-//!   limits.
+//! * C_M,stop: an optional [`Stopper`], a spring-dashpot contact beyond
+//!   the angle limits ([`Stopper::with_restitution`] sets it from a
+//!   physical stiffness and coefficient of restitution).
 //!
 //! With a [`Plunge`] spring the pivot gains a vertical degree of freedom z
 //! on top of the kinematics (the typical section of aeroelasticity):
@@ -116,12 +117,13 @@ fn finite(name: &'static str, v: f64) -> Result<(), UvlmError> {
     }
 }
 
-/// Angle limits of the hinge with a stiff penalty (non-dimensional, like
+/// Angle limits of the hinge with a contact law (non-dimensional, like
 /// [`Hinge`]). Beyond a limit the stop exerts
 /// C_M,stop = −k̃_s (α − α_lim) − c̃_s α̇, clipped so that it never pulls the
 /// chord back into the stop (no adhesion while it leaves); inside the limits
-/// it exerts nothing. The penalty is conservative for c̃_s = 0; c̃_s sets the
-/// energy lost per impact.
+/// it exerts nothing. It is conservative for c̃_s = 0; c̃_s sets the energy
+/// lost per impact, as [`Stopper::with_restitution`]'s coefficient of
+/// restitution does whatever the stiffness.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Stopper {
     /// Lower angle limit (radians).
@@ -135,7 +137,7 @@ pub struct Stopper {
 }
 
 impl Stopper {
-    /// Limits `min < max` (radians) with penalty stiffness `stiffness`, no
+    /// Limits `min < max` (radians) with contact stiffness `stiffness`, no
     /// contact damping.
     #[must_use]
     pub fn new(min: f64, max: f64, stiffness: f64) -> Self {
