@@ -5,7 +5,7 @@
 //! resumes from its checkpoints.
 
 fn main() -> std::process::ExitCode {
-    flapmech::cli::run_topology_example(
+    flapmech_app::cli::run_topology_example(
         "coleman_pareto",
         "The paper's whole workflow for the Coleman et al. slotted six-bar (topology C).",
         flapmech::topology::Topology::C,

@@ -23,12 +23,12 @@ use std::time::Instant;
 
 use flapmech::FlapError;
 use flapmech::baseline::Baseline;
-use flapmech::cli::{Command, RunArgs};
 use flapmech::evaluate::{AeroModel, Evaluator, EvaluatorConfig, quasi_steady_mean_lift};
 use flapmech::output::{RunDir, Table, csv_float};
-use flapmech::plot::{Mark, Series, xy_plot};
 use flapmech::topology::{P2, Topology};
 use flapmech::workflow::{WorkflowConfig, WorkflowResult};
+use flapmech_app::cli::{Command, RunArgs};
+use flapmech_app::plot::{Mark, Series, xy_plot};
 use uvlm2d::{FruitFlyPitch, Hover, PitchRotation, SampledSweep};
 use uvlm3d::{Flapping, Rotation, Wing};
 use wing_power::units;

@@ -5,11 +5,11 @@
 //! `cargo run --release --example compare_topologies [-- --quick] [--out DIR] [--fresh]`
 
 use flapmech::FlapError;
-use flapmech::cli::{Command, RunArgs};
 use flapmech::output::RunDir;
-use flapmech::report::write_report;
 use flapmech::topology::Topology;
-use flapmech::workflow::run;
+use flapmech_app::cli::{Command, RunArgs};
+use flapmech_app::report::write_report;
+use flapmech_app::run;
 
 fn main() -> std::process::ExitCode {
     Command::new(

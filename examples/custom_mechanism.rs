@@ -9,11 +9,12 @@
 use std::sync::Arc;
 
 use flapmech::FlapError;
-use flapmech::cli::{Command, RunArgs};
 use flapmech::custom::CustomTopology;
 use flapmech::output::RunDir;
-use flapmech::report::write_report;
-use flapmech::workflow::run_space;
+use flapmech::workflow::Workflow;
+use flapmech_app::cli::{Command, RunArgs};
+use flapmech_app::report::write_report;
+use flapmech_app::run_workflow;
 
 fn main() -> std::process::ExitCode {
     Command::new(
@@ -37,14 +38,14 @@ fn run(args: RunArgs) -> Result<(), FlapError> {
     let dir = RunDir::create(&args.out)?.fresh(args.fresh);
     let nominal = topo.nominal_layout();
     let region = topo.region();
-    let r = run_space(
+    let workflow = Workflow::new(
         Arc::new(topo),
         "reference design",
         &nominal,
         region,
         &config,
-        &dir,
-    )?;
+    );
+    let r = run_workflow(workflow, &dir)?;
     // The report as written, with the figures it drew.
     println!("{}", write_report(&dir, &r)?);
     println!("results in {}", dir.path().display());

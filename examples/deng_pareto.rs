@@ -5,7 +5,7 @@
 //! A killed run resumes from its checkpoints when started again.
 
 fn main() -> std::process::ExitCode {
-    flapmech::cli::run_topology_example(
+    flapmech_app::cli::run_topology_example(
         "deng_pareto",
         "The paper's whole workflow for the Deng et al. six-bar (topology D): baseline, FTI seeding, lift/power Pareto search, 120 gf rescaling, Sobol tolerance study, robust selection, ±0.15 mm re-check.",
         flapmech::topology::Topology::D,

@@ -23,17 +23,17 @@ use std::time::Instant;
 
 use flapmech::FlapError;
 use flapmech::baseline::Baseline;
-use flapmech::cli::{Command, RunArgs};
 use flapmech::evaluate::{AeroModel, Evaluator, EvaluatorConfig};
 use flapmech::output::RunDir;
-use flapmech::report::write_report;
 use flapmech::tolerance::Share;
 use flapmech::topology::Topology;
 use flapmech::wing_power::units;
 use flapmech::workflow::{
     Correction, Fidelity, MultiFidelity, Reference, ToleranceRecord, ToleranceSettings,
-    WorkflowConfig, WorkflowResult, front_hypervolume, run, tolerance_study_corrected,
+    WorkflowConfig, WorkflowResult, front_hypervolume, tolerance_study_corrected,
 };
+use flapmech_app::cli::{Command, RunArgs};
+use flapmech_app::report::write_report;
 
 /// 95 % normal quantile of the Wilson intervals.
 const Z95: f64 = 1.959_964;
@@ -89,7 +89,7 @@ fn check(args: RunArgs) -> Result<(), FlapError> {
                 config.fidelity.name(),
                 dir.path().display()
             );
-            let r = run(t, &config, &dir)?;
+            let r = flapmech_app::run(t, &config, &dir)?;
             write_report(&dir, &r)?;
             result.push(r);
         }

@@ -5,7 +5,7 @@
 //! resumes from its checkpoints.
 
 fn main() -> std::process::ExitCode {
-    flapmech::cli::run_topology_example(
+    flapmech_app::cli::run_topology_example(
         "karasek_pareto",
         "The paper's whole workflow for the Karásek et al. crank-slider (topology K).",
         flapmech::topology::Topology::K,

@@ -27,9 +27,9 @@ use std::f64::consts::PI;
 use std::path::PathBuf;
 
 use flapmech::FlapError;
-use flapmech::cli::{Command, RunArgs};
 use flapmech::output::{RunDir, Table, csv_float};
-use flapmech::plot::{Mark, Series, xy_plot};
+use flapmech_app::cli::{Command, RunArgs};
+use flapmech_app::plot::{Mark, Series, xy_plot};
 use uvlm2d::{
     CycleMeans, FruitFlyPitch, HarmonicPlungePitch, Hover, Kinematics, LeadingEdge, PitchRamp,
     PitchRotation, SinusoidalSweep, SolverConfig, WakeLimit, solve,

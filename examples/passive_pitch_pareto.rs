@@ -16,25 +16,26 @@
 //! Writes `passive_vs_prescribed.md` and `pitch_histories.svg` (default
 //! `results/passive_pitch_pareto/`). The hinge stiffness is fixed for the
 //! whole study (`--pitch passive=<stiffness>`, default
-//! [`flapmech::cli::DEFAULT_HINGE_STIFFNESS`]); the wing hinges at its
+//! [`flapmech_app::cli::DEFAULT_HINGE_STIFFNESS`]); the wing hinges at its
 //! leading edge with the paper wing's inertia, between stops at 40°.
 
 use std::fmt::Write as _;
 
 use flapmech::FlapError;
-use flapmech::cli::{Command, DEFAULT_HINGE_STIFFNESS, PASSIVE_STOP_DEG, RunArgs, pitch_model};
 use flapmech::evaluate::{HINGE_STIFFNESS_NAME, HINGE_STOP_NAME};
 use flapmech::output::RunDir;
 use flapmech::pitch::{StiffnessVariable, StopVariable};
-use flapmech::plot::{Mark, Series, xy_plot};
-use flapmech::report::write_report;
 use flapmech::topology::Topology;
 use flapmech::wing_power::{PowerAccounting, PowerMean};
-use flapmech::workflow::{DesignRecord, Fidelity, WorkflowResult, front_hypervolume, run};
+use flapmech::workflow::{DesignRecord, Fidelity, WorkflowResult, front_hypervolume};
+use flapmech_app::cli::{Command, DEFAULT_HINGE_STIFFNESS, PASSIVE_STOP_DEG, RunArgs, pitch_model};
+use flapmech_app::plot::{Mark, Series, xy_plot};
+use flapmech_app::report::write_report;
+use flapmech_app::run;
 
 /// Bounds of the hinge stiffness as a design variable, N·m/rad: a decade
 /// either side of the default 0.05 (the command line's `--design-pitch`).
-const STIFFNESS: StiffnessVariable = flapmech::cli::DESIGN_STIFFNESS;
+const STIFFNESS: StiffnessVariable = flapmech_app::cli::DESIGN_STIFFNESS;
 
 /// Bounds of the stop angle as a design variable, degrees from the stroke
 /// plane: the translational angles of attack of hovering insects and the
@@ -47,7 +48,7 @@ const STOP: StopVariable = StopVariable {
 /// The wider stop range of the last study, which judges designs by the
 /// positive part of the power (a drive that cannot take energy back): the
 /// study with [`STOP`] and the plain mean went to its 25° bound.
-const STOP_WIDE: StopVariable = flapmech::cli::DESIGN_STOP;
+const STOP_WIDE: StopVariable = flapmech_app::cli::DESIGN_STOP;
 
 fn main() -> std::process::ExitCode {
     Command::new(

@@ -41,9 +41,9 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 use flapmech::FlapError;
-use flapmech::cli::{Command, RunArgs};
 use flapmech::output::{RunDir, Table, csv_float};
-use flapmech::plot::{Legend, Mark, Range, Series, xy_plot_legend};
+use flapmech_app::cli::{Command, RunArgs};
+use flapmech_app::plot::{Legend, Mark, Range, Series, xy_plot_legend};
 use uvlm2d::passive::{Hinge, PassiveConfig, solve_passive};
 use uvlm2d::pitch_analysis::{
     CycleResponse, RotationalPower, cycle_response, plate_added_inertia, plate_aero_stiffness,

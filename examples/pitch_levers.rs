@@ -20,17 +20,18 @@
 
 use flapmech::FlapError;
 use flapmech::baseline::Baseline;
-use flapmech::cli::{Command, DESIGN_STIFFNESS, DESIGN_STOP, RunArgs, pitch_model};
 use flapmech::evaluate::{Evaluator, EvaluatorConfig, HINGE_STIFFNESS_NAME, HINGE_STOP_NAME};
 use flapmech::output::RunDir;
 use flapmech::pitch::PitchModel;
 use flapmech::prescribed::{
     PITCH_ADVANCE_NAME, PITCH_DURATION_NAME, PITCH_MIDSTROKE_NAME, PitchShape, ShapeVariables,
 };
-use flapmech::report::write_report;
 use flapmech::topology::Topology;
 use flapmech::wing_power::{PowerAccounting, WingModel, units};
-use flapmech::workflow::{Fidelity, WorkflowConfig, WorkflowResult, run};
+use flapmech::workflow::{Fidelity, WorkflowConfig, WorkflowResult};
+use flapmech_app::cli::{Command, DESIGN_STIFFNESS, DESIGN_STOP, RunArgs, pitch_model};
+use flapmech_app::report::write_report;
+use flapmech_app::run;
 use std::fmt::Write as _;
 
 fn main() -> std::process::ExitCode {
@@ -60,7 +61,7 @@ fn study(args: &RunArgs, name: &str) -> WorkflowConfig {
             c.shape_design = Some(ShapeVariables::all());
         }
         "passive" => {
-            c.pitch_model = pitch_model(Some(flapmech::cli::DEFAULT_HINGE_STIFFNESS));
+            c.pitch_model = pitch_model(Some(flapmech_app::cli::DEFAULT_HINGE_STIFFNESS));
             c.pitch_design = Some(DESIGN_STIFFNESS);
             c.stop_design = Some(DESIGN_STOP);
         }
@@ -98,7 +99,7 @@ fn pitch_of(base: &EvaluatorConfig, r: &WorkflowResult, x: &[f64]) -> EvaluatorC
     if let (Some(k), Some(s), PitchModel::Passive(h)) = (
         at(HINGE_STIFFNESS_NAME),
         at(HINGE_STOP_NAME),
-        pitch_model(Some(flapmech::cli::DEFAULT_HINGE_STIFFNESS)),
+        pitch_model(Some(flapmech_app::cli::DEFAULT_HINGE_STIFFNESS)),
     ) {
         c.pitch_model = PitchModel::Passive(
             flapmech::pitch::PassiveHinge {

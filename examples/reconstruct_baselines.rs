@@ -6,9 +6,9 @@
 
 use flapmech::FlapError;
 use flapmech::baseline::{SynthesisBudget, synthesize};
-use flapmech::cli::{Command, RunArgs};
 use flapmech::output::RunDir;
 use flapmech::topology::Topology;
+use flapmech_app::cli::{Command, RunArgs};
 
 fn main() -> std::process::ExitCode {
     Command::new(

@@ -7,13 +7,13 @@
 
 use flapmech::FlapError;
 use flapmech::baseline::Baseline;
-use flapmech::cli::{Command, DEFAULT_HINGE_STIFFNESS, RunArgs};
 use flapmech::evaluate::{AeroModel, Evaluator, EvaluatorConfig};
 use flapmech::output::RunDir;
 use flapmech::pitch::{DEFAULT_STOP_RESTITUTION, DEFAULT_STOP_STIFFNESS, PassiveHinge, PitchModel};
 use flapmech::topology::Topology;
 use flapmech::uvlm2d::SolverConfig;
 use flapmech::wing_power::{CycleSummary, WingModel};
+use flapmech_app::cli::{Command, DEFAULT_HINGE_STIFFNESS, RunArgs};
 use std::fmt::Write as _;
 
 fn main() -> std::process::ExitCode {

@@ -14,8 +14,10 @@
 //! and adds the paper's three topologies ([`topology::Topology`]: D, K, C),
 //! user-defined ones from mechanism files ([`custom::CustomTopology`]), the
 //! evaluation pipeline with the six constraints ([`evaluate::Evaluator`]),
-//! the whole workflow with checkpoints ([`workflow`]), and reports with SVG
-//! figures ([`report`]).
+//! and the whole workflow as stages with checkpoints ([`workflow`]), whose
+//! progress goes to an observer ([`observe`]). The library returns data
+//! and draws nothing: the command line, progress bars, SVG figures and
+//! reports are the application crate `flapmech-app`.
 //!
 //! # The pipeline in one call chain
 //!
@@ -61,18 +63,15 @@ pub use uvlm3d;
 pub use wing_power;
 
 pub mod baseline;
-pub mod cli;
 pub mod custom;
 pub mod drive_power;
 pub mod error;
 pub mod evaluate;
 pub mod kinematics;
+pub mod observe;
 pub mod output;
 pub mod pitch;
-pub mod plot;
 pub mod prescribed;
-pub mod progress;
-pub mod report;
 pub mod space;
 pub mod topology;
 pub mod workflow;
@@ -87,10 +86,9 @@ pub mod prelude {
     pub use crate::evaluate::{AeroModel, DesignEvaluation, Evaluator, EvaluatorConfig};
     pub use crate::output::RunDir;
     pub use crate::pitch::{PassiveHinge, PitchModel};
-    pub use crate::report::write_report;
     pub use crate::space::DesignSpace;
     pub use crate::topology::Topology;
-    pub use crate::workflow::{WorkflowConfig, WorkflowResult, run, run_space};
+    pub use crate::workflow::{Workflow, WorkflowConfig, WorkflowResult, run, run_space};
     pub use linkage_fem::{Mechanism, SimOptions, simulate};
     pub use uvlm2d::{PitchRotation, SolverConfig};
     pub use wing_power::{WingModel, units};

@@ -132,7 +132,7 @@ fn a_quick_passive_workflow_runs_and_refuses_a_quasi_steady_screen() {
     };
     let mut c = WorkflowConfig::quick();
     c.progress = false;
-    c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+    c.pitch_model = flapmech_app::cli::pitch_model(Some(0.05));
     c.power_accounting = flapmech::wing_power::PowerAccounting::Total;
     let d = tmp("full");
     let dir = RunDir::create(&d).unwrap();
@@ -140,7 +140,7 @@ fn a_quick_passive_workflow_runs_and_refuses_a_quasi_steady_screen() {
     assert!(!r.pareto.is_empty());
     // The report and the printed summary (the same text) say the pitch is
     // passive, with the hinge's values.
-    let text = flapmech::report::write_report(&dir, &r).unwrap();
+    let text = flapmech_app::report::write_report(&dir, &r).unwrap();
     assert_eq!(
         std::fs::read_to_string(dir.file("report.md")).unwrap(),
         text
@@ -154,7 +154,7 @@ fn a_quick_passive_workflow_runs_and_refuses_a_quasi_steady_screen() {
         "the plain cycle mean".into(),
         "stiffness 0.05 N·m/rad".into(),
         "at its leading edge".into(),
-        format!("stops at {}°", flapmech::cli::PASSIVE_STOP_DEG),
+        format!("stops at {}°", flapmech_app::cli::PASSIVE_STOP_DEG),
         format!(
             "contact stiffness {} N·m/rad and restitution {}",
             h.stop_stiffness, h.stop_restitution
@@ -227,10 +227,10 @@ fn temp(tag: &str) -> std::path::PathBuf {
     d
 }
 
-fn parse(args: &[&str]) -> Result<flapmech::cli::RunArgs, flapmech::FlapError> {
-    match flapmech::cli::Command::new("deng_pareto", "x").parse(args.iter().copied())? {
-        flapmech::cli::Parsed::Run(a) => Ok(a),
-        flapmech::cli::Parsed::Help => panic!("help"),
+fn parse(args: &[&str]) -> Result<flapmech_app::cli::RunArgs, flapmech::FlapError> {
+    match flapmech_app::cli::Command::new("deng_pareto", "x").parse(args.iter().copied())? {
+        flapmech_app::cli::Parsed::Run(a) => Ok(a),
+        flapmech_app::cli::Parsed::Help => panic!("help"),
     }
 }
 
@@ -263,7 +263,7 @@ fn a_passive_pitch_with_a_model_that_cannot_integrate_it_is_refused_at_the_start
             .unwrap()
             .workflow_config();
         c.progress = false;
-        c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+        c.pitch_model = flapmech_app::cli::pitch_model(Some(0.05));
         assert!(matches!(c.validate(), Err(FlapError::Config(_))), "{aero}");
         let e = run(Topology::D, &c, &RunDir::create(&out).unwrap());
         assert!(matches!(e, Err(FlapError::Config(_))), "{aero}: {e:?}");
@@ -289,11 +289,11 @@ fn hinge_stiffnesses_outside_the_physical_range_are_refused() {
     use flapmech::pitch::{HINGE_FREQUENCY_RATIO, StiffnessVariable};
     use flapmech::workflow::WorkflowConfig;
     let f = flapmech::evaluate::DESIGN_FREQUENCY_HZ;
-    let PitchModel::Passive(h) = flapmech::cli::pitch_model(Some(0.05)) else {
+    let PitchModel::Passive(h) = flapmech_app::cli::pitch_model(Some(0.05)) else {
         unreachable!()
     };
     let (lo, hi) = h.stiffness_range(f);
-    assert_eq!(flapmech::cli::hinge_stiffness_range(), (lo, hi));
+    assert_eq!(flapmech_app::cli::hinge_stiffness_range(), (lo, hi));
     // The ends are the natural-frequency ratios, √(k/I)/2π over f.
     for (k, ratio) in [(lo, HINGE_FREQUENCY_RATIO.0), (hi, HINGE_FREQUENCY_RATIO.1)] {
         let r = PassiveHinge { stiffness: k, ..h }.natural_frequency_hz() / f;
@@ -307,7 +307,7 @@ fn hinge_stiffnesses_outside_the_physical_range_are_refused() {
         max: 0.5,
     };
     for k in [
-        flapmech::cli::DEFAULT_HINGE_STIFFNESS,
+        flapmech_app::cli::DEFAULT_HINGE_STIFFNESS,
         study.min,
         study.max,
         lo,
@@ -394,7 +394,7 @@ fn assert_fixed_hinge_agrees(
     let n = Topology::D.design_len();
     let mut ec = EvaluatorConfig::paper(Topology::D, Baseline::shipped(Topology::D).region());
     ec.aero = aero.clone();
-    let PitchModel::Passive(h) = flapmech::cli::pitch_model(Some(0.05)) else {
+    let PitchModel::Passive(h) = flapmech_app::cli::pitch_model(Some(0.05)) else {
         unreachable!()
     };
     ec.pitch_model = PitchModel::Passive(hinge(h));
@@ -417,7 +417,7 @@ fn the_hinge_stiffness_can_be_a_design_variable() {
     };
     let mut c = WorkflowConfig::quick();
     c.progress = false;
-    c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+    c.pitch_model = flapmech_app::cli::pitch_model(Some(0.05));
     c.power_accounting = flapmech::wing_power::PowerAccounting::Total;
     c.pitch_design = Some(var);
     let r = run(Topology::D, &c, &RunDir::create(&dir).unwrap()).unwrap();
@@ -467,7 +467,7 @@ fn the_stop_angle_can_be_a_design_variable_with_the_stiffness() {
     );
     let mut c = WorkflowConfig::quick();
     c.progress = false;
-    c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+    c.pitch_model = flapmech_app::cli::pitch_model(Some(0.05));
     c.power_accounting = flapmech::wing_power::PowerAccounting::Total;
     c.pitch_design = Some(kv);
     c.stop_design = Some(sv);
@@ -478,7 +478,7 @@ fn the_stop_angle_can_be_a_design_variable_with_the_stiffness() {
     assert_eq!(r.design_names[n], HINGE_STIFFNESS_NAME);
     assert_eq!(r.design_names[n + 1], HINGE_STOP_NAME);
     assert!((r.baseline.x[n] - 0.05f64.log10()).abs() < 1e-12);
-    assert_eq!(r.baseline.x[n + 1], flapmech::cli::PASSIVE_STOP_DEG);
+    assert_eq!(r.baseline.x[n + 1], flapmech_app::cli::PASSIVE_STOP_DEG);
     let b = Baseline::shipped(Topology::D);
     for d in [&r.pareto[0], r.pareto.last().unwrap()] {
         let (k, stop) = (10f64.powf(d.x[n]), d.x[n + 1]);
@@ -494,7 +494,7 @@ fn the_stop_angle_can_be_a_design_variable_with_the_stiffness() {
     let stops: Vec<f64> = r.pareto.iter().map(|d| d.x[n + 1]).collect();
     println!("front stop angles: {stops:?}");
     // The entries land in the hinge, clamped into their bounds.
-    let mut ec = config(flapmech::cli::pitch_model(Some(0.05)));
+    let mut ec = config(flapmech_app::cli::pitch_model(Some(0.05)));
     ec.pitch_design = Some(kv);
     ec.stop_design = Some(sv);
     let ev = Evaluator::new(Topology::D, ec).unwrap();

@@ -4,7 +4,6 @@
 
 use flapmech::FlapError;
 use flapmech::baseline::Baseline;
-use flapmech::cli::Command;
 use flapmech::evaluate::{Evaluator, EvaluatorConfig};
 use flapmech::output::RunDir;
 use flapmech::prescribed::{
@@ -12,6 +11,7 @@ use flapmech::prescribed::{
 };
 use flapmech::topology::Topology;
 use flapmech::workflow::{WorkflowConfig, run};
+use flapmech_app::cli::Command;
 
 fn rotation(midstroke_deg: f64, duration: f64, advance: f64) -> PitchShape {
     PitchShape::Rotation {
@@ -113,7 +113,7 @@ fn shape_variables_need_the_shape_and_pitch_they_act_on() {
         c.pitch_shape = shape;
         c.shape_design = Some(vars);
         if passive {
-            c.pitch_model = flapmech::cli::pitch_model(Some(0.05));
+            c.pitch_model = flapmech_app::cli::pitch_model(Some(0.05));
         }
         Evaluator::new(Topology::D, c).map(|_| ())
     };
@@ -163,7 +163,7 @@ fn shape_variables_need_the_shape_and_pitch_they_act_on() {
 fn the_command_line_sets_power_and_pitch_options() {
     let c = Command::new("t", "test");
     let parse = |args: &[&str]| match c.parse(args.iter().copied()) {
-        Ok(flapmech::cli::Parsed::Run(a)) => Ok(a),
+        Ok(flapmech_app::cli::Parsed::Run(a)) => Ok(a),
         Ok(other) => panic!("{other:?}"),
         Err(e) => Err(e),
     };

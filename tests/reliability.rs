@@ -9,9 +9,9 @@ use std::sync::Arc;
 use flapmech::FlapError;
 use flapmech::custom::CustomTopology;
 use flapmech::output::RunDir;
-use flapmech::report::{markdown, write_report};
 use flapmech::topology::Topology;
 use flapmech::workflow::{WorkflowConfig, WorkflowResult, run, run_space};
+use flapmech_app::report::{markdown, write_report};
 
 fn tmp(tag: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("flapmech-rel-{tag}-{}", std::process::id()));
@@ -193,7 +193,7 @@ fn an_empty_front_says_which_constraint_rejected_the_candidates() {
     assert!(!md.contains("--aero"), "{md}");
     let mut failing = r.clone();
     failing.rejections.failed = 7;
-    let advice = flapmech::report::no_feasible_design(&failing);
+    let advice = flapmech_app::report::no_feasible_design(&failing);
     assert!(
         advice.contains("7 evaluations failed") && advice.contains("(--aero, --pitch) first"),
         "{advice}"

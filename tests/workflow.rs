@@ -5,9 +5,9 @@
 use flapmech::baseline::Baseline;
 use flapmech::evaluate::{Evaluator, EvaluatorConfig};
 use flapmech::output::RunDir;
-use flapmech::report::write_report;
 use flapmech::topology::Topology;
 use flapmech::workflow::{WorkflowConfig, run};
+use flapmech_app::report::write_report;
 
 fn tmp(tag: &str) -> std::path::PathBuf {
     let d = std::env::temp_dir().join(format!("flapmech-wf-{tag}-{}", std::process::id()));

@@ -7,7 +7,7 @@ use moo_search::{EvalFailure, Evaluation, Problem};
 
 use super::RejectionTally;
 use crate::evaluate::{DesignEvaluation, Evaluator};
-use crate::progress::Stage;
+use crate::observe::Stage;
 use crate::topology::P2;
 
 /// Variable bounds of a topology's design vector: every coordinate inside

@@ -4,11 +4,12 @@
 //! a usage text, exit code 2 on bad arguments and plain-language error
 //! messages.
 
+use flapmech::{uvlm2d, uvlm3d, wing_power};
 use std::ffi::OsString;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use crate::error::FlapError;
+use flapmech::error::FlapError;
 
 /// An example program's command line: its name (default output directory
 /// `results/<name>/`), one line saying what it does, and whether it takes
@@ -79,9 +80,9 @@ impl AeroChoice {
     /// choice replacing another model). The 3-D model gets the
     /// configuration's own 3-D settings when it has them, otherwise the
     /// paper's lattice, or with `quick` the coarse one of
-    /// [`crate::workflow::WorkflowConfig::quick_uvlm3d`].
-    pub fn apply(&self, config: &mut crate::workflow::WorkflowConfig, quick: bool) {
-        use crate::evaluate::AeroModel;
+    /// [`flapmech::workflow::WorkflowConfig::quick_uvlm3d`].
+    pub fn apply(&self, config: &mut flapmech::workflow::WorkflowConfig, quick: bool) {
+        use flapmech::evaluate::AeroModel;
         let uvlm = match &config.aero {
             AeroModel::Uvlm(c) => c.clone(),
             AeroModel::QuasiSteady | AeroModel::Uvlm3d(_) => uvlm2d::SolverConfig::default(),
@@ -94,7 +95,7 @@ impl AeroChoice {
             Self::QuasiSteady => AeroModel::QuasiSteady,
             Self::Uvlm3d => AeroModel::Uvlm3d(match &config.aero {
                 AeroModel::Uvlm3d(c) => c.clone(),
-                _ if quick => crate::workflow::WorkflowConfig::quick_uvlm3d(),
+                _ if quick => flapmech::workflow::WorkflowConfig::quick_uvlm3d(),
                 _ => uvlm3d::SolverConfig::default(),
             }),
         };
@@ -120,7 +121,7 @@ pub struct RunArgs {
     pub run: Option<PathBuf>,
     /// Model fidelities of a workflow run (`--fidelity`; default
     /// [`DEFAULT_FIDELITY`]).
-    pub fidelity: crate::workflow::Fidelity,
+    pub fidelity: flapmech::workflow::Fidelity,
     /// Whether `--out` was given (otherwise `out` is the default directory).
     pub out_given: bool,
     /// The seed of every random choice of a workflow run (`--seed`; `None`:
@@ -144,7 +145,7 @@ pub struct StudyOptions {
     /// drive recovers (`None`: 1, the plain mean).
     pub recovery: Option<f64>,
     /// `--pitch-shape`: the prescribed pitch's shape.
-    pub pitch_shape: crate::prescribed::PitchShape,
+    pub pitch_shape: flapmech::prescribed::PitchShape,
     /// `--design-pitch`: search the pitch's levers beside the linkage (the
     /// prescribed shape's angle, duration and advance, or the passive
     /// hinge's stiffness and stop angle).
@@ -154,23 +155,24 @@ pub struct StudyOptions {
 /// Bounds of the passive hinge's stiffness as a design variable under
 /// `--design-pitch`, N·m/rad: a decade either side of
 /// [`DEFAULT_HINGE_STIFFNESS`].
-pub const DESIGN_STIFFNESS: crate::pitch::StiffnessVariable = crate::pitch::StiffnessVariable {
-    min: 0.005,
-    max: 0.5,
-};
+pub const DESIGN_STIFFNESS: flapmech::pitch::StiffnessVariable =
+    flapmech::pitch::StiffnessVariable {
+        min: 0.005,
+        max: 0.5,
+    };
 
 /// Bounds of the stop angle as a design variable under `--design-pitch`,
 /// degrees: the translational angles of attack of hovering insects and
 /// below, to where the robofly's lift falls off.
-pub const DESIGN_STOP: crate::pitch::StopVariable = crate::pitch::StopVariable {
+pub const DESIGN_STOP: flapmech::pitch::StopVariable = flapmech::pitch::StopVariable {
     min_deg: 10.0,
     max_deg: 60.0,
 };
 
 impl StudyOptions {
     /// Sets these options on a workflow configuration.
-    pub fn apply(&self, c: &mut crate::workflow::WorkflowConfig) {
-        use crate::prescribed::{PitchShape, ShapeVariables};
+    pub fn apply(&self, c: &mut flapmech::workflow::WorkflowConfig) {
+        use flapmech::prescribed::{PitchShape, ShapeVariables};
         let passive = !c.pitch_model.is_prescribed();
         c.power_accounting = self.power.unwrap_or(if passive {
             wing_power::PowerAccounting::Total
@@ -212,7 +214,7 @@ impl StudyOptions {
     /// The part of a default directory name these options add (`None`:
     /// all defaults).
     pub fn tag(&self) -> Option<String> {
-        use crate::prescribed::PitchShape;
+        use flapmech::prescribed::PitchShape;
         let mut parts = Vec::new();
         match self.power {
             Some(wing_power::PowerAccounting::Total) => parts.push("total".to_string()),
@@ -260,8 +262,8 @@ fn parse_recovery(text: &str) -> Result<f64, FlapError> {
 }
 
 /// Parses `fruitfly`, `scaled=<deg>` or `rotation=<deg>,<duration>,<advance>`.
-fn parse_shape(text: &str) -> Result<crate::prescribed::PitchShape, FlapError> {
-    use crate::prescribed::PitchShape;
+fn parse_shape(text: &str) -> Result<flapmech::prescribed::PitchShape, FlapError> {
+    use flapmech::prescribed::PitchShape;
     let bad = || {
         FlapError::Usage(format!(
             "--pitch-shape takes fruitfly, scaled=<mid-stroke deg> or rotation=<mid-stroke deg>,<duration>,<advance> (fractions of the period), not `{text}`"
@@ -305,13 +307,13 @@ pub const DEFAULT_HINGE_STIFFNESS: f64 = 0.05;
 pub const PASSIVE_STOP_DEG: f64 = 40.0;
 
 /// The pitch model of a command line's passive stiffness (the paper wing,
-/// [`crate::pitch::PassiveHinge::membrane_wing`], stops at
+/// [`flapmech::pitch::PassiveHinge::membrane_wing`], stops at
 /// [`PASSIVE_STOP_DEG`]).
-pub fn pitch_model(passive_stiffness: Option<f64>) -> crate::pitch::PitchModel {
+pub fn pitch_model(passive_stiffness: Option<f64>) -> flapmech::pitch::PitchModel {
     match passive_stiffness {
-        None => crate::pitch::PitchModel::Prescribed,
-        Some(k) => crate::pitch::PitchModel::Passive(
-            crate::pitch::PassiveHinge::membrane_wing(&wing_power::WingModel::paper(), k)
+        None => flapmech::pitch::PitchModel::Prescribed,
+        Some(k) => flapmech::pitch::PitchModel::Passive(
+            flapmech::pitch::PassiveHinge::membrane_wing(&wing_power::WingModel::paper(), k)
                 .with_stops(PASSIVE_STOP_DEG),
         ),
     }
@@ -335,8 +337,8 @@ fn parse_pitch(text: &str) -> Result<Option<f64>, FlapError> {
                 )));
             }
             // The wing this command line hinges, at the design frequency.
-            if let crate::pitch::PitchModel::Passive(h) = pitch_model(Some(k)) {
-                h.check_stiffness_range(crate::evaluate::DESIGN_FREQUENCY_HZ)
+            if let flapmech::pitch::PitchModel::Passive(h) = pitch_model(Some(k)) {
+                h.check_stiffness_range(flapmech::evaluate::DESIGN_FREQUENCY_HZ)
                     .map_err(|e| match e {
                         FlapError::Config(m) => FlapError::Usage(format!("--pitch {text}: {m}")),
                         other => other,
@@ -348,12 +350,12 @@ fn parse_pitch(text: &str) -> Result<Option<f64>, FlapError> {
 }
 
 /// The hinge stiffnesses `--pitch passive=<stiffness>` accepts, N·m/rad:
-/// [`crate::pitch::PassiveHinge::stiffness_range`] of the command line's
+/// [`flapmech::pitch::PassiveHinge::stiffness_range`] of the command line's
 /// wing ([`pitch_model`]) at the design frequency.
 pub fn hinge_stiffness_range() -> (f64, f64) {
     match pitch_model(Some(DEFAULT_HINGE_STIFFNESS)) {
-        crate::pitch::PitchModel::Passive(h) => {
-            h.stiffness_range(crate::evaluate::DESIGN_FREQUENCY_HZ)
+        flapmech::pitch::PitchModel::Passive(h) => {
+            h.stiffness_range(flapmech::evaluate::DESIGN_FREQUENCY_HZ)
         }
         // `pitch_model` of a stiffness is passive.
         _ => (f64::NAN, f64::NAN),
@@ -365,7 +367,7 @@ pub fn hinge_stiffness_range() -> (f64, f64) {
 /// word an example adds to it), the seed, when they are not the defaults.
 pub fn run_tag(
     aero: AeroChoice,
-    fidelity: &crate::workflow::Fidelity,
+    fidelity: &flapmech::workflow::Fidelity,
     passive_stiffness: Option<f64>,
     extra: Option<&str>,
     seed: Option<u64>,
@@ -398,11 +400,11 @@ fn run_suffix(tag: Option<&str>, quick: bool) -> String {
 /// The `--fidelity` a command line gets without the flag.
 pub const DEFAULT_FIDELITY: &str = "full";
 
-/// Parses `full` or `multi` (see [`crate::workflow::fidelity`]).
-pub fn parse_fidelity(text: &str) -> Result<crate::workflow::Fidelity, FlapError> {
+/// Parses `full` or `multi` (see [`flapmech::workflow::fidelity`]).
+pub fn parse_fidelity(text: &str) -> Result<flapmech::workflow::Fidelity, FlapError> {
     match text {
-        "full" => Ok(crate::workflow::Fidelity::Full),
-        "multi" => Ok(crate::workflow::Fidelity::multi()),
+        "full" => Ok(flapmech::workflow::Fidelity::Full),
+        "multi" => Ok(flapmech::workflow::Fidelity::multi()),
         _ => Err(FlapError::Usage(format!(
             "--fidelity takes full or multi, not `{text}`"
         ))),
@@ -431,7 +433,7 @@ impl RunArgs {
         &self,
         root: &std::path::Path,
         example: &str,
-        fidelity: &crate::workflow::Fidelity,
+        fidelity: &flapmech::workflow::Fidelity,
         passive_stiffness: Option<f64>,
         extra: Option<&str>,
     ) -> PathBuf {
@@ -443,11 +445,11 @@ impl RunArgs {
     }
 
     /// The paper's or the quick workflow settings, with the chosen model.
-    pub fn workflow_config(&self) -> crate::workflow::WorkflowConfig {
+    pub fn workflow_config(&self) -> flapmech::workflow::WorkflowConfig {
         let mut c = if self.quick {
-            crate::workflow::WorkflowConfig::quick()
+            flapmech::workflow::WorkflowConfig::quick()
         } else {
-            crate::workflow::WorkflowConfig::paper()
+            flapmech::workflow::WorkflowConfig::paper()
         };
         self.aero.apply(&mut c, self.quick);
         c.fidelity = self.fidelity.clone();
@@ -806,15 +808,15 @@ impl Command {
 pub fn run_topology_example(
     name: &str,
     about: &str,
-    topology: crate::topology::Topology,
+    topology: flapmech::topology::Topology,
 ) -> ExitCode {
     Command::new(name, about).main(|args| {
         let config = args.workflow_config();
         // Before the directory exists (`parse` checked it too).
         config.validate()?;
-        let dir = crate::output::RunDir::create(&args.out)?.fresh(args.fresh);
+        let dir = flapmech::output::RunDir::create(&args.out)?.fresh(args.fresh);
         let start = std::time::Instant::now();
-        let result = crate::workflow::run(topology, &config, &dir)?;
+        let result = crate::run(topology, &config, &dir)?;
         // The report as written, figures listed as they were drawn.
         println!("{}", crate::report::write_report(&dir, &result)?);
         println!(
@@ -878,7 +880,7 @@ mod tests {
 
     #[test]
     fn the_aero_model_is_chosen_and_named_in_the_default_directory() {
-        use crate::evaluate::AeroModel;
+        use flapmech::evaluate::AeroModel;
         let c = Command::new("deng", "x");
         let a = run(&c, &[]);
         assert_eq!(a.aero, AeroChoice::Suction);
@@ -947,7 +949,7 @@ mod tests {
 
     #[test]
     fn the_3d_model_is_chosen_with_its_resolution() {
-        use crate::evaluate::AeroModel;
+        use flapmech::evaluate::AeroModel;
         let c = Command::new("deng", "x");
         let a = run(&c, &["--aero", "uvlm3d"]);
         assert_eq!(a.aero, AeroChoice::Uvlm3d);
@@ -960,7 +962,7 @@ mod tests {
         assert_eq!(q.out, PathBuf::from("results/deng-uvlm3d-quick"));
         assert_eq!(
             q.workflow_config().aero,
-            AeroModel::Uvlm3d(crate::workflow::WorkflowConfig::quick_uvlm3d())
+            AeroModel::Uvlm3d(flapmech::workflow::WorkflowConfig::quick_uvlm3d())
         );
         // Last one wins, and the default stays the 2-D suction model.
         assert_eq!(
@@ -988,7 +990,7 @@ mod tests {
 
     #[test]
     fn the_fidelity_is_chosen_and_named_in_the_default_directory() {
-        use crate::workflow::Fidelity;
+        use flapmech::workflow::Fidelity;
         let c = Command::new("deng", "x");
         let a = run(&c, &[]);
         assert_eq!(a.fidelity.name(), DEFAULT_FIDELITY);
@@ -1031,7 +1033,7 @@ mod tests {
 
     #[test]
     fn the_pitch_model_is_chosen_and_named_in_the_default_directory() {
-        use crate::pitch::PitchModel;
+        use flapmech::pitch::PitchModel;
         let c = Command::new("deng", "x");
         assert_eq!(
             run(&c, &[]).workflow_config().pitch_model,

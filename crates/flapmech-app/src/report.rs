@@ -1,17 +1,18 @@
 //! Figures (SVG) and `report.md` of a finished workflow run.
 
+use flapmech::{uvlm2d, wing_power};
 use std::fmt::Write as _;
 
-use crate::error::FlapError;
-use crate::output::RunDir;
 use crate::plot::{
     Drawing, Mark, Range, Series, has_points, histogram, mechanism_drawing, xy_plot_with,
 };
-use crate::workflow::{DesignRecord, WorkflowResult};
+use flapmech::error::FlapError;
+use flapmech::output::RunDir;
+use flapmech::workflow::{DesignRecord, WorkflowResult};
 
 fn phase_series(
     d: &DesignRecord,
-    f: impl Fn(usize, &crate::evaluate::SweepHistory) -> f64,
+    f: impl Fn(usize, &flapmech::evaluate::SweepHistory) -> f64,
 ) -> Vec<(f64, f64)> {
     let Some(h) = &d.history else {
         return Vec::new();
@@ -240,7 +241,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<String, FlapErro
     // Mechanism drawings.
     // Drawn in real millimetres: the layouts are in crank lengths.
     let mm = if r.crank_mm > 0.0 { r.crank_mm } else { 10.0 };
-    let to_mm = |l: &[crate::topology::P2]| -> Vec<(f64, f64)> {
+    let to_mm = |l: &[flapmech::topology::P2]| -> Vec<(f64, f64)> {
         l.iter().map(|p| (mm * p[0], mm * p[1])).collect()
     };
     let mut drawings = vec![Drawing {
@@ -293,7 +294,7 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<String, FlapErro
                 "φ0 (deg)",
                 &phi,
                 15,
-                Some((crate::evaluate::PHI_MIN_DEG, "φ_min")),
+                Some((flapmech::evaluate::PHI_MIN_DEG, "φ_min")),
             )?;
             written.extend(["tolerance_fti.svg", "tolerance_phi0.svg"]);
         }
@@ -362,14 +363,14 @@ pub fn no_feasible_design(r: &WorkflowResult) -> String {
     format!(
         "**No feasible design was found.** {}.{failures} Widen the box, relax r_max or start from a reference design closer to the constraints (φ0 ≥ {}°, QRR within ±{}).",
         j.summary(),
-        crate::evaluate::PHI_MIN_DEG,
+        flapmech::evaluate::PHI_MIN_DEG,
         0.01
     )
 }
 
 /// How a run counts power: which parts (sweep, or sweep and pitch) and how
 /// much of the returned power the drive recovers.
-pub fn power_description(c: &crate::workflow::WorkflowConfig) -> String {
+pub fn power_description(c: &flapmech::workflow::WorkflowConfig) -> String {
     use wing_power::{PowerAccounting, PowerMean};
     let parts = match c.power_accounting {
         PowerAccounting::Total => {
@@ -397,12 +398,12 @@ pub fn power_description(c: &crate::workflow::WorkflowConfig) -> String {
 /// passive hinge with its values (and the pitch design variables, when
 /// there are any).
 pub fn pitch_description(r: &WorkflowResult) -> String {
-    use crate::pitch::PitchModel;
+    use flapmech::pitch::PitchModel;
     let c = &r.config;
     match &c.pitch_model {
         PitchModel::Prescribed => {
             // The workflow keeps the evaluator's default flip timing.
-            let a = crate::evaluate::EvaluatorConfig::with_r_max(1.0, Vec::new())
+            let a = flapmech::evaluate::EvaluatorConfig::with_r_max(1.0, Vec::new())
                 .pitch
                 .advance();
             let timing = if a == 0.0 {
@@ -415,7 +416,7 @@ pub fn pitch_description(r: &WorkflowResult) -> String {
                     if a > 0.0 { "before" } else { "after" }
                 )
             };
-            use crate::prescribed::PitchShape;
+            use flapmech::prescribed::PitchShape;
             let shape = match c.pitch_shape {
                 PitchShape::Rotation {
                     midstroke_deg,
@@ -440,7 +441,7 @@ pub fn pitch_description(r: &WorkflowResult) -> String {
             }
         }
         PitchModel::Passive(h) => {
-            let f = crate::evaluate::DESIGN_FREQUENCY_HZ;
+            let f = flapmech::evaluate::DESIGN_FREQUENCY_HZ;
             let f_n = h.natural_frequency_hz();
             let mut s = format!(
                 "**passive**: the wing pitches on a torsional hinge {} (2-D UVLM, `uvlm2d::solve_passive`), stiffness {} N·m/rad (natural frequency in vacuo {f_n:.1} Hz, {:.2} × the {f} Hz design frequency), pitch inertia {:.3e} kg·m², damping {} N·m·s/rad, ",
@@ -482,15 +483,16 @@ pub fn pitch_description(r: &WorkflowResult) -> String {
             }
             s
         }
+        other => format!("{other:?}"),
     }
 }
 
 /// A short name of an aerodynamic model.
-fn model_name(m: &crate::evaluate::AeroModel) -> String {
+fn model_name(m: &flapmech::evaluate::AeroModel) -> String {
     match m {
-        crate::evaluate::AeroModel::Uvlm(c) => format!("2D UVLM (N = {})", c.panels),
-        crate::evaluate::AeroModel::QuasiSteady => "quasi-steady model".into(),
-        crate::evaluate::AeroModel::Uvlm3d(c) => {
+        flapmech::evaluate::AeroModel::Uvlm(c) => format!("2D UVLM (N = {})", c.panels),
+        flapmech::evaluate::AeroModel::QuasiSteady => "quasi-steady model".into(),
+        flapmech::evaluate::AeroModel::Uvlm3d(c) => {
             format!("3-D UVLM ({} × {})", c.chordwise, c.spanwise)
         }
     }
@@ -511,7 +513,7 @@ pub fn markdown(r: &WorkflowResult) -> String {
             ""
         },
         match &r.config.aero {
-            crate::evaluate::AeroModel::Uvlm(c) => format!(
+            flapmech::evaluate::AeroModel::Uvlm(c) => format!(
                 "2D UVLM, N = {}, N_t = {}, {} cycles, {}",
                 c.panels,
                 c.time_divisor,
@@ -523,8 +525,8 @@ pub fn markdown(r: &WorkflowResult) -> String {
                     _ => format!("Polhamus leading-edge suction (η = {})", c.les_factor),
                 }
             ),
-            crate::evaluate::AeroModel::QuasiSteady => "quasi-steady model".into(),
-            crate::evaluate::AeroModel::Uvlm3d(c) => format!(
+            flapmech::evaluate::AeroModel::QuasiSteady => "quasi-steady model".into(),
+            flapmech::evaluate::AeroModel::Uvlm3d(c) => format!(
                 "3-D vortex-ring UVLM on the robofly outline stretched to the wing's R²/S, M × N = {} × {}, {} steps per cycle, {} cycles, Polhamus leading-edge suction (η = {}); coefficients converted to the blade-element normalization (r̂2, r̂3 of the wing model)",
                 c.chordwise, c.spanwise, c.steps_per_cycle, c.cycles, c.les_factor
             ),
@@ -533,7 +535,7 @@ pub fn markdown(r: &WorkflowResult) -> String {
     );
     let _ = writeln!(s, "Pitch: {}.\n", pitch_description(r));
     let _ = writeln!(s, "Power: {}.\n", power_description(&r.config));
-    if let crate::workflow::Fidelity::Multi(m) = &r.config.fidelity {
+    if let flapmech::workflow::Fidelity::Multi(m) = &r.config.fidelity {
         let _ = writeln!(
             s,
             "Fidelity: **multi**. The Pareto search screened with the {}; every design of the screened front ({}× the target size) was evaluated again with the model above and kept where no other dominates it there, so every value in this report is that model's. The aerodynamic tolerance samples ran the {}, carried to the model above by each nominal design's lift, power and torque ratios (docs/conventions.md, docs/results.md for how well the two modes agree).\n",

@@ -44,6 +44,43 @@ struct Shared {
     start: Instant,
 }
 
+/// The observer of a workflow run that shows its stages as [`ProgressMode`]
+/// says: pass it to [`flapmech::workflow::Workflow::observer`].
+#[derive(Debug, Clone, Copy)]
+pub struct Progress(pub ProgressMode);
+
+impl Progress {
+    /// Bars or lines when `show`, else nothing (the workflow settings'
+    /// `progress` flag).
+    pub fn from_flag(show: bool) -> Self {
+        Self(ProgressMode::from_flag(show))
+    }
+}
+
+impl flapmech::observe::Observer for Progress {
+    fn stage(&self, name: &str, len: u64) -> Box<dyn flapmech::observe::StageObserver> {
+        Box::new(Stage::start(self.0, name, len))
+    }
+}
+
+impl flapmech::observe::StageObserver for Stage {
+    fn set_position(&self, pos: u64) {
+        Stage::set_position(self, pos);
+    }
+    fn inc(&self, n: u64) {
+        Stage::inc(self, n);
+    }
+    fn set_length(&self, len: u64) {
+        Stage::set_length(self, len);
+    }
+    fn set_message(&self, msg: String) {
+        Stage::set_message(self, msg);
+    }
+    fn finish(&self) {
+        Stage::finish(self);
+    }
+}
+
 /// One stage's progress: a count of finished work items out of a total.
 /// Cheap to clone; clones report into the same stage, from any thread.
 #[derive(Debug, Clone)]
