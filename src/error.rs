@@ -79,6 +79,19 @@ pub enum FlapError {
         /// One of the files found there.
         example: String,
     },
+    /// The run directory's `fingerprint.json` does not parse: the
+    /// directory was written by flapmech, but cannot be matched to any
+    /// settings. `--fresh` discards it (deleting the file alone would make
+    /// the directory [`FlapError::Foreign`]).
+    #[error(
+        "{dir}/fingerprint.json is truncated or corrupt ({detail}), so the run there cannot be matched to these settings; rerun with --fresh to discard it, or choose another --out"
+    )]
+    CorruptFingerprint {
+        /// The run directory.
+        dir: String,
+        /// What is wrong with the file.
+        detail: String,
+    },
     /// A checkpoint or journal file is truncated or corrupt.
     #[error(
         "{path} is truncated or corrupt: {detail}; delete that file to redo its stage, or rerun with --fresh to start over"

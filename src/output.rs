@@ -89,6 +89,9 @@ impl RunDir {
     /// - A different fingerprint is refused with [`FlapError::OtherRun`],
     ///   naming what differs, unless [`RunDir::fresh`] was set: then every
     ///   file of the earlier run is removed first.
+    /// - A fingerprint that does not parse is refused with
+    ///   [`FlapError::CorruptFingerprint`], unless [`RunDir::fresh`] was
+    ///   set: then the directory is emptied as for a different one.
     /// - Files without a fingerprint (not written by this version of
     ///   flapmech) are refused in both cases, so `--fresh` never deletes
     ///   anything flapmech did not write.
@@ -104,15 +107,24 @@ impl RunDir {
             }
             return self.write_json(FINGERPRINT_FILE, fp);
         }
-        let old: Fingerprint = self.read_json(FINGERPRINT_FILE)?.unwrap_or_default();
-        if &old == fp {
-            return Ok(());
-        }
-        if !self.fresh {
-            return Err(FlapError::OtherRun {
-                dir: self.root.display().to_string(),
-                differences: old.differences(fp),
-            });
+        // A corrupt fingerprint still says flapmech wrote the directory, so
+        // `--fresh` may discard it.
+        match self.read_json::<Fingerprint>(FINGERPRINT_FILE) {
+            Ok(old) if old.as_ref() == Some(fp) => return Ok(()),
+            Ok(old) if !self.fresh => {
+                return Err(FlapError::OtherRun {
+                    dir: self.root.display().to_string(),
+                    differences: old.unwrap_or_default().differences(fp),
+                });
+            }
+            Err(FlapError::Checkpoint { detail, .. }) if !self.fresh => {
+                return Err(FlapError::CorruptFingerprint {
+                    dir: self.root.display().to_string(),
+                    detail,
+                });
+            }
+            Err(e @ FlapError::Io { .. }) => return Err(e),
+            _ => {}
         }
         for name in others {
             let p = self.root.join(&name);
@@ -197,14 +209,36 @@ impl RunDir {
         result
     }
 
-    /// Writes serializable rows as CSV (header from the first row's field names).
+    /// Writes serializable rows as CSV (header from the first row's field
+    /// names), every fractional number as [`csv_float`] writes it, so no
+    /// column carries round-off tails.
     pub fn write_csv<T: Serialize>(&self, name: &str, rows: &[T]) -> Result<(), FlapError> {
+        let csv_err = |e: csv::Error| FlapError::Csv(e.to_string());
         let mut w = csv::Writer::from_writer(Vec::new());
         for r in rows {
-            w.serialize(r).map_err(|e| FlapError::Csv(e.to_string()))?;
+            w.serialize(r).map_err(csv_err)?;
         }
-        let bytes = w.into_inner().map_err(|e| FlapError::Csv(e.to_string()))?;
-        self.write_bytes(name, &bytes)
+        let raw = w.into_inner().map_err(|e| FlapError::Csv(e.to_string()))?;
+        let mut table = Table {
+            header: Vec::new(),
+            rows: Vec::new(),
+        };
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(false)
+            .from_reader(raw.as_slice());
+        for (i, rec) in reader.records().enumerate() {
+            let rec = rec.map_err(csv_err)?;
+            if i == 0 {
+                table.header = rec.iter().map(String::from).collect();
+                continue;
+            }
+            table.rows.push(rec.iter().map(rounded_field).collect());
+        }
+        if table.header.is_empty() {
+            // No rows, no header: an empty file, as before.
+            return self.write_bytes(name, &[]);
+        }
+        self.write_table(name, &table)
     }
 
     /// Writes a [`Table`] as CSV.
@@ -322,6 +356,16 @@ pub struct Table {
     pub rows: Vec<Vec<String>>,
 }
 
+/// A serialized CSV field with a fractional number rewritten by
+/// [`csv_float`]; integers and text as they are.
+fn rounded_field(field: &str) -> String {
+    let fractional = field.contains(['.', 'e', 'E']);
+    match field.parse::<f64>() {
+        Ok(v) if fractional => csv_float(v),
+        _ => field.to_string(),
+    }
+}
+
 /// Formats a float for CSV: rounded to 15 significant digits (the precision
 /// every decimal survives through f64 and back), then printed in the
 /// shortest form that reads back as that rounded value. This drops
@@ -430,6 +474,39 @@ mod tests {
     }
 
     #[test]
+    fn a_corrupt_fingerprint_is_refused_with_a_way_out_and_fresh_clears_it() {
+        let root = tmpdir("corrupt-fp");
+        let fp = Fingerprint::new().with("config", 1);
+        {
+            let dir = RunDir::create(&root).unwrap();
+            dir.claim(&fp).unwrap();
+            dir.write_json("baseline.json", &3).unwrap();
+        }
+        fs::write(root.join(FINGERPRINT_FILE), "{\"config\": ").unwrap();
+        let dir = RunDir::create(&root).unwrap();
+        match dir.claim(&fp) {
+            Err(e @ FlapError::CorruptFingerprint { .. }) => {
+                assert!(e.to_string().contains("--fresh"), "{e}");
+            }
+            other => panic!("{other:?}"),
+        }
+        // The other run's files are still there; --fresh discards them.
+        assert!(root.join("baseline.json").exists());
+        drop(dir);
+        let dir = RunDir::create(&root).unwrap().fresh(true);
+        dir.claim(&fp).unwrap();
+        assert!(!root.join("baseline.json").exists());
+        assert_eq!(
+            dir.read_json::<Fingerprint>(FINGERPRINT_FILE).unwrap(),
+            Some(fp.clone())
+        );
+        // And the directory resumes normally from then on.
+        drop(dir);
+        RunDir::create(&root).unwrap().claim(&fp).unwrap();
+        let _ = fs::remove_dir_all(&root);
+    }
+
+    #[test]
     fn journal_resumes_and_drops_torn_tail() {
         let dir = RunDir::create(tmpdir("journal")).unwrap();
         {
@@ -491,13 +568,14 @@ mod tests {
             b: f64,
         }
         let dir = RunDir::create(tmpdir("json")).unwrap();
-        let rows = vec![Row { a: 1, b: 2.0 }, Row { a: 3, b: 4.5 }];
+        let rows = vec![Row { a: 1, b: 2.0 }, Row { a: 3, b: 0.1 + 0.2 }];
         dir.write_json("r.json", &rows).unwrap();
         let back: Vec<Row> = dir.read_json("r.json").unwrap().unwrap();
         assert_eq!(back, rows);
         dir.write_csv("r.csv", &rows).unwrap();
         let text = fs::read_to_string(dir.file("r.csv")).unwrap();
-        assert_eq!(text, "a,b\n1,2.0\n3,4.5\n");
+        // Fractional values as `csv_float` writes them: no round-off tail.
+        assert_eq!(text, "a,b\n1,2\n3,0.3\n");
         assert!(dir.read_json::<Vec<Row>>("missing.json").unwrap().is_none());
         // No temporary file is left behind.
         let leftovers: Vec<_> = fs::read_dir(dir.path())

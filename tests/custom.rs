@@ -327,7 +327,7 @@ fn control_characters_in_the_name_are_rejected() {
 
 #[test]
 fn the_crank_rocker_example_loads() {
-    let t = load(include_str!("../examples/data/four_bar.toml"));
+    let t = load(include_str!("../examples/data/four_bar_infeasible.toml"));
     assert_eq!(t.crank_mm(), 10.0);
     assert_eq!(t.design_len(), 4);
     let p = t.nominal_layout();

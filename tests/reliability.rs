@@ -98,7 +98,7 @@ fn two_mechanism_files_never_share_a_directory() {
     let path = tmp("files");
     let dir = RunDir::create(&path).unwrap();
     run_file(&data("six_bar.toml"), &dir).unwrap();
-    let err = run_file(&data("four_bar.toml"), &dir).unwrap_err();
+    let err = run_file(&data("four_bar_infeasible.toml"), &dir).unwrap_err();
     let msg = err.to_string();
     assert!(matches!(err, FlapError::OtherRun { .. }), "{msg}");
     assert!(msg.contains("design_space"), "{msg}");
@@ -114,7 +114,7 @@ fn two_mechanism_files_never_share_a_directory() {
 fn a_baseline_outside_the_constraints_is_a_result() {
     let path = tmp("fourbar");
     let dir = RunDir::create(&path).unwrap();
-    let r = run_file(&data("four_bar.toml"), &dir).unwrap();
+    let r = run_file(&data("four_bar_infeasible.toml"), &dir).unwrap();
     assert_eq!(r.design_names, ["x3", "y3", "x4", "y4"]);
     let (c, d) = (1300f64.sqrt(), 30.0);
     let rocker = |e: f64| ((d * d + c * c - e * e) / (2.0 * d * c)).acos();
@@ -207,7 +207,7 @@ fn an_empty_front_says_which_constraint_rejected_the_candidates() {
 /// recorded in plain words, every saving is NaN, and the workflow completes.
 #[test]
 fn a_reference_without_aerodynamics_is_recorded_not_fatal() {
-    let topo = CustomTopology::load(&data("four_bar.toml")).unwrap();
+    let topo = CustomTopology::load(&data("four_bar_infeasible.toml")).unwrap();
     let mut layout = topo.nominal_layout();
     layout[2] = [1.0, 0.5];
     let region = topo.region();
@@ -313,7 +313,16 @@ fn csv_files_carry_design_variables_constraints_and_a_baseline_label() {
     let read = |n: &str| std::fs::read_to_string(dir.file(n)).unwrap();
     let pareto = read("pareto.csv");
     let header: Vec<&str> = pareto.lines().next().unwrap().split(',').collect();
-    for col in ["x3", "y3", "x7", "y7", "g_link_ratio", "g_fti", "g_box"] {
+    // The coordinates carry their unit, crank lengths.
+    for col in [
+        "x3_crank",
+        "y3_crank",
+        "x7_crank",
+        "y7_crank",
+        "g_link_ratio",
+        "g_fti",
+        "g_box",
+    ] {
         assert!(header.contains(&col), "pareto.csv lacks {col}: {header:?}");
     }
     assert_eq!(pareto.lines().count(), r.pareto.len() + 1);
@@ -324,14 +333,27 @@ fn csv_files_carry_design_variables_constraints_and_a_baseline_label() {
     let sh: Vec<&str> = seeds.lines().next().unwrap().split(',').collect();
     assert_eq!(sh.len(), 1 + Topology::D.design_len(), "{sh:?}");
     // Values carry at most 15 significant digits: no round-off tails.
-    for text in [&pareto, &baseline, &seeds] {
+    assert!(sh.contains(&"x3_crank"), "{sh:?}");
+    let studies = ["tolerance.csv", "shortlist.csv", "recheck.csv"].map(read);
+    assert!(
+        studies[0]
+            .lines()
+            .next()
+            .unwrap()
+            .starts_with("design,tolerance_mm")
+    );
+    let mut fractional = 0;
+    for text in [&pareto, &baseline, &seeds].into_iter().chain(&studies) {
         for field in text.lines().skip(1).flat_map(|l| l.split(',')) {
             if let Ok(v) = field.parse::<f64>() {
                 let rounded: f64 = format!("{v:.14e}").parse().unwrap();
                 assert_eq!(rounded, v, "{field} has more than 15 significant digits");
+                fractional += usize::from(field.contains('.'));
             }
         }
     }
+    // Not vacuous: the tables hold fractional values to check.
+    assert!(fractional > 100, "{fractional}");
     drop(dir);
     let _ = std::fs::remove_dir_all(&path);
 }
@@ -353,4 +375,76 @@ fn file_errors_name_the_file_and_a_remedy_without_debug_dumps() {
     let msg = err.to_string();
     assert!(msg.contains("choose another --out"), "{msg}");
     let _ = std::fs::remove_file(&f);
+}
+
+/// A combination no run can use is refused before anything is written:
+/// neither the command line (no directory made) nor the library (no
+/// fingerprint or settings in the directory) leaves a trace, so the
+/// corrected run is not refused as "other settings".
+#[test]
+fn a_refused_combination_writes_nothing() {
+    let out = tmp("refused");
+    let _ = std::fs::remove_dir_all(&out);
+    let c = flapmech_app::cli::Command::new("deng_pareto", "x");
+    let out_s = out.to_string_lossy().into_owned();
+    for args in [
+        vec!["--fidelity", "multi", "--pitch", "passive", "--out", &out_s],
+        vec![
+            "--aero",
+            "quasi-steady",
+            "--pitch",
+            "passive",
+            "--out",
+            &out_s,
+        ],
+        vec!["--aero", "uvlm3d", "--power", "total", "--out", &out_s],
+    ] {
+        assert!(
+            matches!(c.parse(args.clone()), Err(FlapError::Config(_))),
+            "{args:?}"
+        );
+        assert!(!out.exists(), "{args:?} made {out_s}");
+    }
+    // The library refuses the same settings before claiming the directory.
+    let mut bad = quick();
+    bad.fidelity = flapmech::workflow::Fidelity::multi();
+    bad.pitch_model =
+        flapmech_app::cli::pitch_model(Some(flapmech_app::cli::DEFAULT_HINGE_STIFFNESS));
+    bad.power_accounting = flapmech::wing_power::PowerAccounting::Total;
+    let dir = RunDir::create(&out).unwrap();
+    assert!(matches!(
+        run(Topology::D, &bad, &dir),
+        Err(FlapError::Config(_))
+    ));
+    let files: Vec<_> = std::fs::read_dir(&out)
+        .unwrap()
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|n| n != flapmech::output::LOCK_FILE)
+        .collect();
+    assert!(files.is_empty(), "{files:?}");
+    // The corrected run then starts in that directory.
+    let r = run(Topology::D, &quick(), &dir).unwrap();
+    assert!(!r.pareto.is_empty());
+    drop(dir);
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+/// The README's crank-rocker (`examples/data/four_bar.toml`) is a working
+/// example: its reference design meets every constraint and the quick
+/// workflow finds feasible designs and selects one (the infeasible one is
+/// `four_bar_infeasible.toml`, the rejection report's demonstration).
+#[test]
+fn the_shipped_four_bar_finds_feasible_designs() {
+    let path = tmp("fourbar-ok");
+    let dir = RunDir::create(&path).unwrap();
+    let r = run_file(&data("four_bar.toml"), &dir).unwrap();
+    assert!(
+        r.baseline.violations().is_empty(),
+        "{:?}",
+        r.baseline.violations()
+    );
+    assert!(!r.pareto.is_empty(), "{}", r.rejections.summary());
+    assert!(r.selected.is_some());
+    drop(dir);
+    let _ = std::fs::remove_dir_all(&path);
 }

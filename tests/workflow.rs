@@ -68,6 +68,37 @@ fn quick_workflow_beats_the_baseline_and_writes_its_files() {
     ] {
         assert!(dir.file(f).exists(), "missing {f}");
     }
+    // The report opens with the selected design and why it was chosen,
+    // and lists exactly the figures on disk.
+    let report = std::fs::read_to_string(dir.file("report.md")).unwrap();
+    let sel = &r.pareto[r.selected.expect("a quick D run selects a design")];
+    let head = report.lines().nth(2).unwrap();
+    assert!(
+        head.starts_with(&format!("**Selected: design #{}**", sel.index.unwrap())),
+        "{head}"
+    );
+    assert!(
+        head.contains(&format!("{:+.1} % power", -sel.power_saving_pct)),
+        "{head}"
+    );
+    assert!(head.contains("Why:"), "{head}");
+    let listed: Vec<&str> = report
+        .lines()
+        .last()
+        .unwrap()
+        .trim_start_matches("Figures: ")
+        .trim_end_matches('.')
+        .split(", ")
+        .collect();
+    let mut on_disk: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .filter_map(|e| e.ok()?.file_name().into_string().ok())
+        .filter(|n| n.ends_with(".svg"))
+        .collect();
+    on_disk.sort();
+    let mut listed_sorted: Vec<String> = listed.iter().map(|s| s.to_string()).collect();
+    listed_sorted.sort();
+    assert_eq!(listed_sorted, on_disk);
     // Resuming a finished run redoes nothing and gives the same result.
     let again = run(Topology::D, &cfg, &dir).unwrap();
     assert_eq!(again.pareto, r.pareto);
@@ -164,4 +195,53 @@ fn the_power_mean_of_a_workflow_reaches_its_evaluations() {
     let saved = std::fs::read_to_string(dir.file("config.json")).unwrap();
     assert!(saved.contains("PositivePart"), "{saved}");
     let _ = std::fs::remove_dir_all(dir.path());
+}
+
+/// The seeds and front stages journal their work: a run killed inside
+/// either resumes from the journal's last line and ends with the same
+/// result; a journal from another search is refused, not mixed in.
+#[test]
+fn seeds_and_front_resume_from_their_journals() {
+    for multi in [false, true] {
+        let dir = RunDir::create(tmp(if multi { "journal-m" } else { "journal-f" })).unwrap();
+        let mut cfg = WorkflowConfig::quick();
+        cfg.progress = false;
+        cfg.seed_runs = 2;
+        if multi {
+            cfg.fidelity = flapmech::workflow::Fidelity::multi();
+        }
+        let first = run(Topology::D, &cfg, &dir).unwrap();
+        let keep = |name: &str, lines: usize| {
+            let text = std::fs::read_to_string(dir.file(name)).unwrap();
+            let n = text.lines().count();
+            assert!(n > lines, "{name} has {n} lines");
+            let head: Vec<&str> = text.lines().take(lines).collect();
+            std::fs::write(dir.file(name), format!("{}\n", head.join("\n"))).unwrap();
+        };
+        // As if killed after the first seeding run and the first front design.
+        for f in ["seeds.json", "pareto.json", "result.json"] {
+            std::fs::remove_file(dir.file(f)).unwrap();
+        }
+        keep("seeds.jsonl", 1);
+        keep("front.jsonl", 1);
+        let again = run(Topology::D, &cfg, &dir).unwrap();
+        assert_eq!(again.seeds, first.seeds, "multi {multi}");
+        assert_eq!(again.pareto, first.pareto, "multi {multi}");
+        assert_eq!(again.selected, first.selected, "multi {multi}");
+        // A journal whose designs are not the search's front is refused.
+        std::fs::remove_file(dir.file("pareto.json")).unwrap();
+        let text = std::fs::read_to_string(dir.file("front.jsonl")).unwrap();
+        let mut lines: Vec<String> = text.lines().map(String::from).collect();
+        let mut e: serde_json::Value = serde_json::from_str(&lines[0]).unwrap();
+        e["x"][0] = serde_json::json!(e["x"][0].as_f64().unwrap() + 1e-3);
+        lines[0] = e.to_string();
+        std::fs::write(dir.file("front.jsonl"), lines.join("\n") + "\n").unwrap();
+        match run(Topology::D, &cfg, &dir) {
+            Err(flapmech::FlapError::Checkpoint { path, .. }) => {
+                assert!(path.ends_with("front.jsonl"), "{path}")
+            }
+            other => panic!("multi {multi}: {other:?}"),
+        }
+        let _ = std::fs::remove_dir_all(dir.path());
+    }
 }

@@ -41,7 +41,7 @@ pub(crate) use config::is_plain_mean;
 pub use driver::{Workflow, fingerprint, run, run_space};
 pub use fidelity::{Correction, Fidelity, MultiFidelity};
 pub use problems::{EvaluationCache, ParetoProblem, SeedProblem, design_bounds};
-pub use record::{DesignRecord, MIN_LIFT_COEFFICIENT, check_usable, design_table};
+pub use record::{DesignRecord, MIN_LIFT_COEFFICIENT, check_usable, csv_columns, design_table};
 pub use rejections::{RejectionTally, Rejections};
 pub use robust::{
     Reference, SelectionRule, ToleranceRecord, ToleranceSettings, ToleranceStats, tolerance_study,

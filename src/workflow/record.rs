@@ -4,13 +4,15 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::robust::Reference;
+use super::robust::{Reference, nan_from_null};
 use crate::error::FlapError;
 use crate::evaluate::{Aero, CONSTRAINT_NAMES, DesignEvaluation, Evaluator};
 use crate::output::{Table, csv_float};
 use crate::topology::P2;
 
-/// One design with everything the report needs.
+/// One design with everything the report needs. A value that is NaN (no
+/// aerodynamics, a lift that cannot be rescaled) is written `null` in JSON
+/// and read back as NaN, so such a record survives a resume.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DesignRecord {
     /// Index in the Pareto set (sorted by mean power); `None` for the baseline.
@@ -20,32 +22,45 @@ pub struct DesignRecord {
     /// Node layout at the initial crank angle.
     pub layout: Vec<P2>,
     /// Amplitude φ0, degrees.
+    #[serde(deserialize_with = "nan_from_null")]
     pub phi0_deg: f64,
     /// Critical FTI.
+    #[serde(deserialize_with = "nan_from_null")]
     pub fti_cr: f64,
     /// Measured quick-return ratio.
+    #[serde(deserialize_with = "nan_from_null")]
     pub qrr: f64,
     /// Constraint values g ≤ 0.
     pub constraints: [f64; 6],
     /// Mean lift coefficient.
+    #[serde(deserialize_with = "nan_from_null")]
     pub c_l: f64,
     /// Mean drag coefficient.
+    #[serde(deserialize_with = "nan_from_null")]
     pub c_d: f64,
     /// Mean lift at the design frequency, N (per wing).
+    #[serde(deserialize_with = "nan_from_null")]
     pub lift_n: f64,
     /// Mean power at the design frequency, W.
+    #[serde(deserialize_with = "nan_from_null")]
     pub power_w: f64,
     /// Peak input torque at the design frequency, N·m.
+    #[serde(deserialize_with = "nan_from_null")]
     pub peak_torque_nm: f64,
     /// Frequency for the target lift, Hz.
+    #[serde(deserialize_with = "nan_from_null")]
     pub target_frequency_hz: f64,
     /// Mean power at the target lift, W.
+    #[serde(deserialize_with = "nan_from_null")]
     pub target_power_w: f64,
     /// Peak input torque at the target lift, kg·cm.
+    #[serde(deserialize_with = "nan_from_null")]
     pub target_torque_kg_cm: f64,
     /// Power saving vs the baseline at equal lift, %.
+    #[serde(deserialize_with = "nan_from_null")]
     pub power_saving_pct: f64,
     /// Peak-torque change vs the baseline at equal lift, %.
+    #[serde(deserialize_with = "nan_from_null")]
     pub torque_change_pct: f64,
     /// Last-cycle sweep and forces (t̃, Ω̃, α, C_L) for the figures.
     pub history: Option<crate::evaluate::SweepHistory>,
@@ -218,9 +233,30 @@ pub(crate) fn record(
     r
 }
 
+/// The CSV column names of a design vector's entries, each with its unit:
+/// the space's `geometric` coordinates in crank lengths (`x3_crank`), the
+/// hinge stiffness as log₁₀ of N·m/rad, the rotation's duration and
+/// advance in periods; angles already end in `_deg`.
+pub fn csv_columns(names: &[String], geometric: usize) -> Vec<String> {
+    use crate::evaluate::HINGE_STIFFNESS_NAME;
+    use crate::prescribed::{PITCH_ADVANCE_NAME, PITCH_DURATION_NAME};
+    names
+        .iter()
+        .enumerate()
+        .map(|(i, n)| match n.as_str() {
+            _ if i < geometric => format!("{n}_crank"),
+            HINGE_STIFFNESS_NAME => format!("{n}_nm_per_rad"),
+            PITCH_DURATION_NAME | PITCH_ADVANCE_NAME => format!("{n}_period"),
+            _ => n.clone(),
+        })
+        .collect()
+}
+
 /// The CSV table of designs: summary columns, then one column per design
 /// variable (named as in the design vector) and per constraint value
 /// (`g_<name>`, ≤ 0 satisfied). The baseline's index is `baseline`.
+/// `names` are the columns of the design variables, with their units
+/// ([`csv_columns`]).
 pub fn design_table(names: &[String], designs: &[DesignRecord]) -> Table {
     let mut header: Vec<String> = [
         "index",
@@ -274,4 +310,41 @@ pub fn design_table(names: &[String], designs: &[DesignRecord]) -> Table {
         })
         .collect();
     Table { header, rows }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_record_without_aerodynamics_survives_json() {
+        let nan = f64::NAN;
+        let r = DesignRecord {
+            index: None,
+            x: vec![1.0, 2.5],
+            layout: vec![[0.0, 1.0]],
+            phi0_deg: 120.0,
+            fti_cr: 0.7,
+            qrr: 1.0,
+            constraints: [0.0, -1.0, 0.0, 0.5, -0.1, 0.0],
+            c_l: nan,
+            c_d: nan,
+            lift_n: nan,
+            power_w: nan,
+            peak_torque_nm: nan,
+            target_frequency_hz: nan,
+            target_power_w: nan,
+            target_torque_kg_cm: nan,
+            power_saving_pct: nan,
+            torque_change_pct: nan,
+            history: None,
+            aero_error: Some("no regular cycle".into()),
+        };
+        let text = serde_json::to_string(&r).unwrap();
+        assert!(text.contains("\"c_l\":null"), "{text}");
+        let back: DesignRecord = serde_json::from_str(&text).unwrap();
+        assert!(back.c_l.is_nan() && back.torque_change_pct.is_nan());
+        assert_eq!((back.phi0_deg, back.x.clone()), (120.0, r.x.clone()));
+        assert_eq!(back.aero_error, r.aero_error);
+    }
 }

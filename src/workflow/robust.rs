@@ -66,7 +66,7 @@ pub struct ToleranceStats {
 
 /// JSON writes NaN as `null`; read it back as NaN so that a journal with an
 /// all-singular design still resumes.
-fn nan_from_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+pub(crate) fn nan_from_null<'de, D: serde::Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
     Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 

@@ -24,6 +24,19 @@ pub struct Command {
     run_help: Option<String>,
 }
 
+/// The smallest critical LESP `--aero shedding=` takes. Published critical
+/// values lie between 0.05 and 0.6 (Ramesh et al. 2014; the thin plate's
+/// [`uvlm2d::lesp::THIN_PLATE_LESP_CRIT`] is 0.11): a value far below them
+/// sheds at every step, a typo more likely than a model.
+pub const MIN_LESP_CRIT: f64 = 0.01;
+
+/// The largest critical LESP `--aero shedding=` takes. The LESP is the
+/// leading-edge coefficient A₀, about α for a plate in a steady stream
+/// (π/2 at 90°): a critical value above 2 would rarely if ever shed, the
+/// attached model under another name (`inf` and `1e308` were accepted
+/// before, and named a directory after themselves).
+pub const MAX_LESP_CRIT: f64 = 2.0;
+
 /// The aerodynamic model chosen with `--aero`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum AeroChoice {
@@ -55,9 +68,9 @@ impl AeroChoice {
             _ => {
                 let v = text.strip_prefix("shedding=").ok_or_else(bad)?;
                 let c: f64 = v.parse().map_err(|_| bad())?;
-                if c.is_nan() || c <= 0.0 {
+                if !(MIN_LESP_CRIT..=MAX_LESP_CRIT).contains(&c) {
                     return Err(FlapError::Usage(format!(
-                        "the critical LESP must be > 0, got {v}"
+                        "the critical LESP must be from {MIN_LESP_CRIT} to {MAX_LESP_CRIT} (published values lie between 0.05 and 0.6), got {v}"
                     )));
                 }
                 Ok(Self::Shedding(c))
@@ -384,7 +397,12 @@ pub fn run_tag(
         });
     }
     parts.extend(extra.map(String::from));
-    parts.extend(seed.map(|s| format!("seed{s}")));
+    // The default seed given explicitly is the default run.
+    let default_seed = flapmech::workflow::WorkflowConfig::paper().seed;
+    parts.extend(
+        seed.filter(|s| *s != default_seed)
+            .map(|s| format!("seed{s}")),
+    );
     (!parts.is_empty()).then(|| parts.join("-"))
 }
 
@@ -462,6 +480,24 @@ impl RunArgs {
         self.study.apply(&mut c);
         c
     }
+}
+
+/// The value of the flag just read: attached (`--out=DIR`) or the next
+/// argument. A next argument that starts with `--` is refused: `--out
+/// --quick` means a forgotten value, not a directory named `--quick`
+/// (write `--out=--quick` for that).
+fn flag_value(p: &mut lexopt::Parser, flag: &str) -> Result<OsString, FlapError> {
+    if let Some(v) = p.optional_value() {
+        return Ok(v);
+    }
+    let v = p.value().map_err(|e| FlapError::Usage(e.to_string()))?;
+    if v.to_string_lossy().starts_with("--") {
+        return Err(FlapError::Usage(format!(
+            "--{flag} needs a value, and `{}` is a flag (write --{flag}=VALUE for a value that starts with --)",
+            v.to_string_lossy()
+        )));
+    }
+    Ok(v)
 }
 
 /// What the command line asked for.
@@ -668,39 +704,39 @@ impl Command {
                 Arg::Long("quick") => quick = true,
                 Arg::Long("fresh") => fresh = true,
                 Arg::Long("aero") if self.aero => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "aero")?;
                     aero = AeroChoice::parse(&v.to_string_lossy())?;
                 }
                 Arg::Long("fidelity") if self.aero && self.fidelity => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "fidelity")?;
                     fidelity = parse_fidelity(&v.to_string_lossy())?;
                 }
                 Arg::Long("pitch") if self.aero => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "pitch")?;
                     passive_stiffness = parse_pitch(&v.to_string_lossy())?;
                 }
                 Arg::Long("power") if self.aero => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "power")?;
                     study.power = Some(parse_power(&v.to_string_lossy())?);
                 }
                 Arg::Long("recovery") if self.aero => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "recovery")?;
                     study.recovery = Some(parse_recovery(&v.to_string_lossy())?);
                 }
                 Arg::Long("pitch-shape") if self.aero => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "pitch-shape")?;
                     study.pitch_shape = parse_shape(&v.to_string_lossy())?;
                 }
                 Arg::Long("design-pitch") if self.aero => study.design_pitch = true,
                 Arg::Long("seed") if self.aero => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "seed")?;
                     let text = v.to_string_lossy();
                     seed = Some(text.parse::<u64>().map_err(|_| {
                         usage(format!("--seed takes a whole number ≥ 0, not `{text}`"))
                     })?);
                 }
                 Arg::Long("out") => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "out")?;
                     if v.is_empty() {
                         return Err(usage(
                             "--out needs a directory name (an empty one would write into the current directory)".into(),
@@ -709,14 +745,14 @@ impl Command {
                     out = Some(PathBuf::from(v));
                 }
                 Arg::Long("run") if self.run_help.is_some() => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "run")?;
                     if v.is_empty() {
                         return Err(usage("--run needs a directory".into()));
                     }
                     run = Some(PathBuf::from(v));
                 }
                 Arg::Long("file") if self.file_default.is_some() => {
-                    let v = p.value().map_err(|e| usage(e.to_string()))?;
+                    let v = flag_value(&mut p, "file")?;
                     if v.is_empty() {
                         return Err(usage("--file needs a path".into()));
                     }
@@ -1105,5 +1141,54 @@ mod tests {
         for flag in ["--quick", "--out DIR", "--fresh", "--aero MODEL", "--help"] {
             assert!(u.contains(flag), "usage lacks {flag}");
         }
+    }
+
+    #[test]
+    fn a_flag_is_not_taken_as_the_value_of_another() {
+        let c = Command::new("deng", "x");
+        // `--out --quick` forgot the directory: refused, nothing named `--quick`.
+        match c.parse(["--out", "--quick"]) {
+            Err(FlapError::Usage(m)) => assert!(m.contains("--out needs a value"), "{m}"),
+            other => panic!("{other:?}"),
+        }
+        for flag in ["--aero", "--seed", "--pitch", "--power", "--fidelity"] {
+            assert!(
+                matches!(c.parse([flag, "--fresh"]), Err(FlapError::Usage(_))),
+                "{flag}"
+            );
+        }
+        // A value that really starts with `--` is written attached.
+        assert_eq!(run(&c, &["--out=--odd"]).out, PathBuf::from("--odd"));
+        // A single dash is an ordinary value.
+        assert_eq!(run(&c, &["--out", "-x"]).out, PathBuf::from("-x"));
+    }
+
+    #[test]
+    fn the_critical_lesp_is_a_physical_value() {
+        let c = Command::new("deng", "x");
+        for bad in ["inf", "1e308", "1e300", "1e-300", "NaN", "-0.1", "0", "2.5"] {
+            match c.parse([format!("--aero=shedding={bad}")]) {
+                Err(FlapError::Usage(m)) => assert!(m.contains("critical LESP"), "{bad}: {m}"),
+                other => panic!("{bad}: {other:?}"),
+            }
+        }
+        for good in ["0.01", "0.11", "0.6", "2"] {
+            let a = run(&c, &[&format!("--aero=shedding={good}")]);
+            assert_eq!(a.out, PathBuf::from(format!("results/deng-shedding{good}")));
+        }
+    }
+
+    #[test]
+    fn the_default_seed_given_explicitly_is_the_default_run() {
+        let c = Command::new("deng", "x");
+        assert_eq!(run(&c, &["--seed", "2026"]).out, run(&c, &[]).out);
+        assert_eq!(
+            run(&c, &["--seed", "2026", "--quick"]).out,
+            PathBuf::from("results/deng-quick")
+        );
+        assert_eq!(
+            run(&c, &["--seed", "2027"]).out,
+            PathBuf::from("results/deng-seed2027")
+        );
     }
 }

@@ -299,6 +299,8 @@ pub fn write_report(dir: &RunDir, r: &WorkflowResult) -> Result<String, FlapErro
             written.extend(["tolerance_fti.svg", "tolerance_phi0.svg"]);
         }
     }
+    // Listed only when on disk: the list is what a reader can open.
+    written.retain(|n| dir.file(n).exists());
     let mut text = markdown(r);
     let _ = writeln!(
         text,
@@ -498,11 +500,51 @@ fn model_name(m: &flapmech::evaluate::AeroModel) -> String {
     }
 }
 
+/// The report's first line: the selected design, its saving and torque
+/// change at equal lift (nominal, and across its tolerance band), and why
+/// the robust-selection rule chose it; or why there is no selected design.
+pub fn headline(r: &WorkflowResult) -> String {
+    let Some(d) = r.selected.and_then(|i| r.pareto.get(i)) else {
+        return if r.pareto.is_empty() {
+            "**No design selected**: the search found no feasible design (see below).".into()
+        } else {
+            format!(
+                "**No design selected**: none of the {} Pareto designs passed the robust-selection rule's cuts, or none had aerodynamic tolerance statistics.",
+                r.pareto.len()
+            )
+        };
+    };
+    let i = d.index.unwrap_or(0);
+    let band = r.shortlist.iter().find(|x| x.stats.design == i);
+    let rule = &r.config.selection;
+    let spread = band.map_or_else(String::new, |x| {
+        format!(
+            " (±{} mm band: saving {} %, torque {} %)",
+            x.stats.tolerance_mm,
+            pm(x.stats.saving_mean_pct, x.stats.saving_sd_pct),
+            pm(x.stats.torque_change_mean_pct, x.stats.torque_change_sd_pct)
+        )
+    });
+    let score = band.map_or(f64::NAN, |x| rule.score(x));
+    format!(
+        "**Selected: design #{i}** of {}: {:+.1} % power and {:+.1} % peak torque against the {} at {} gf per wing{spread}. Why: of the {} shortlisted designs (those with the fewest singular samples at ±{} mm whose mean FTI_cr and φ0 stay near their limits) it has the best score, mean saving − its spread − {} × (torque increase + its spread) = {score:.2}.",
+        r.pareto.len(),
+        -d.power_saving_pct,
+        d.torque_change_pct,
+        r.baseline_label,
+        r.config.target_lift_gf,
+        r.shortlist.len(),
+        r.config.tolerance.tolerance_mm,
+        rule.torque_weight,
+    )
+}
+
 /// The report text, without the list of figures ([`write_report`] adds
 /// the ones it drew).
 pub fn markdown(r: &WorkflowResult) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# flapmech run: topology {}\n", r.title);
+    let _ = writeln!(s, "{}\n", headline(r));
     let _ = writeln!(
         s,
         "Baseline: **{}**{}. Aerodynamics: {}. Design frequency 15 Hz; comparisons at {} gf per wing.\n",

@@ -30,7 +30,7 @@ impl WorkflowStage for BaselineStage {
         ctx.dir.write_json("baseline.json", &r)?;
         ctx.dir.write_table(
             "baseline.csv",
-            &crate::workflow::design_table(&plan.names, std::slice::from_ref(&r)),
+            &crate::workflow::design_table(&plan.columns, std::slice::from_ref(&r)),
         )?;
         Ok(r)
     }

@@ -76,6 +76,8 @@ pub struct Plan {
     pub(crate) tolerance: ToleranceSettings,
     /// Names of the design vector's entries.
     pub(crate) names: Vec<String>,
+    /// Their CSV columns, with units.
+    pub(crate) columns: Vec<String>,
     /// The pitch entries every geometric vector gets.
     pub(crate) pitch_x: Vec<f64>,
 }
@@ -130,8 +132,10 @@ impl Plan {
             crank_mm: space.crank_mm(),
             ..config.tolerance
         };
+        let names = evaluator.design_names();
         Ok(Self {
-            names: evaluator.design_names(),
+            columns: super::record::csv_columns(&names, space.design_len()),
+            names,
             pitch_x: evaluator.pitch_entries(),
             target_lift: units::gram_force_to_newtons(config.target_lift_gf),
             space,

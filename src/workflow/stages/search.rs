@@ -8,12 +8,12 @@ use rayon::prelude::*;
 
 use super::{Context, Plan, WorkflowStage};
 use crate::error::FlapError;
-use crate::evaluate::DesignEvaluation;
 use crate::observe::Stage;
 use crate::workflow::problems::{self, EvaluationCache, ParetoProblem, design_bounds};
 use crate::workflow::record::{DesignRecord, design_table, flown, record};
 use crate::workflow::rejections::RejectionTally;
 use crate::workflow::robust::Reference;
+use serde::{Deserialize, Serialize};
 
 /// The Pareto search from the seeds and the baseline, its whole state
 /// saved in `pareto_state.json` (and the rejection counts in
@@ -156,31 +156,23 @@ impl WorkflowStage for FrontStage {
         if let Some(p) = Self::saved(ctx)? {
             return Ok(p);
         }
-        let mut kept = details(plan, ctx, &self.found);
+        let mut entries = self.entries(plan, ctx)?;
         if plan.multi.is_some() {
-            kept = full_fidelity_front(kept, plan.config.pareto_size);
+            entries = full_fidelity_front(entries, plan.config.pareto_size);
         }
-        // A passive wing is solved again at its own frequency: in
-        // parallel, order-preserving, so deterministic.
-        let flights: Vec<_> = kept
-            .par_iter()
-            .map(|(x, d)| flown(&plan.evaluator, x, d, plan.target_lift))
-            .collect();
         // A design whose values cannot be rescaled is no front member
         // (the search already refuses unusable ones; this catches the
         // rescaling's own failures), and the indices stay contiguous.
-        let mut recs: Vec<DesignRecord> = Vec::with_capacity(kept.len());
-        for ((x, d), f) in kept.into_iter().zip(flights) {
-            let r = record(
-                Some(recs.len()),
-                x,
-                &d,
-                f,
-                plan.target_lift,
-                Some(&self.reference),
-            );
+        let mut recs: Vec<DesignRecord> = Vec::with_capacity(entries.len());
+        for e in entries {
+            let Ok(FrontOutcome { record: mut r, .. }) = e.outcome else {
+                continue;
+            };
             match &r.aero_error {
-                None => recs.push(r),
+                None => {
+                    r.index = Some(recs.len());
+                    recs.push(r);
+                }
                 Some(e) => ctx
                     .observer
                     .note(&format!("a front design was left out: {e}")),
@@ -188,56 +180,126 @@ impl WorkflowStage for FrontStage {
         }
         ctx.dir.write_json("pareto.json", &recs)?;
         ctx.dir
-            .write_table("pareto.csv", &design_table(&plan.names, &recs))?;
+            .write_table("pareto.csv", &design_table(&plan.columns, &recs))?;
         Ok(recs)
     }
 }
 
-/// The front's evaluations from the full model, one design per worker:
-/// kept from the search (not after a resume), or solved.
-fn details(
-    plan: &Plan,
-    ctx: &Context<'_>,
-    found: &SearchFront,
-) -> Vec<(Vec<f64>, DesignEvaluation)> {
-    let front = &found.points;
-    let st = Stage::start(ctx.observer, "front detail", front.len() as u64);
-    let details: Vec<Result<DesignEvaluation, FlapError>> = front
-        .par_iter()
-        .map(|p| {
-            let kept = found.cache.as_ref().and_then(|c| c.take(&p.x));
-            let d = kept.map_or_else(|| plan.evaluator.evaluate(&p.x, false), Ok);
-            st.inc(1);
-            d
-        })
-        .collect();
-    st.finish();
-    let mut kept = Vec::with_capacity(front.len());
-    for (i, (p, d)) in front.iter().zip(details).enumerate() {
-        match d {
-            Ok(d) => kept.push((p.x.clone(), d)),
-            // The search evaluated it; a failure now would be a bug
-            // worth seeing, but not a reason to lose the run.
-            Err(e) => ctx
-                .observer
-                .note(&format!("front design {i}: re-evaluation failed: {e}")),
+/// How many front designs are solved between two journal writes: enough
+/// to keep both cores busy, few enough that a kill loses little. The
+/// chunks do not depend on the thread count, so neither do the results.
+const FRONT_CHUNK: usize = 8;
+
+/// One front design's entry in `front.jsonl`: its record at the target
+/// lift (unindexed) and what the multi-fidelity re-ranking needs.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct FrontEntry {
+    x: Vec<f64>,
+    /// Why the design's re-evaluation failed, if it did (it is left out).
+    outcome: Result<FrontOutcome, String>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub(crate) struct FrontOutcome {
+    record: DesignRecord,
+    /// The search's objectives at full fidelity (`None`: unusable).
+    objectives: Option<Vec<f64>>,
+    feasible: bool,
+    /// The design-frequency mean power (0 without aerodynamics), the
+    /// re-ranked front's order.
+    #[serde(deserialize_with = "crate::workflow::robust::nan_from_null")]
+    mean_power: f64,
+}
+
+impl FrontStage {
+    /// Every front design's entry, from the journal `front.jsonl` where it
+    /// has them, else solved chunk by chunk (the full model's details,
+    /// kept from the search when they can be; a passive wing flown at its
+    /// own frequency) and appended.
+    fn entries(&self, plan: &Plan, ctx: &Context<'_>) -> Result<Vec<FrontEntry>, FlapError> {
+        let front = &self.found.points;
+        let mut journal = ctx.dir.journal::<FrontEntry>("front.jsonl")?;
+        let done = journal.records().len();
+        if done > front.len() || journal.records().iter().zip(front).any(|(e, p)| e.x != p.x) {
+            return Err(FlapError::Checkpoint {
+                path: ctx.dir.file("front.jsonl").display().to_string(),
+                detail: "its designs are not the search's front".into(),
+            });
+        }
+        let st = Stage::start(ctx.observer, "front detail", front.len() as u64);
+        st.set_position(done as u64);
+        for (c, chunk) in front[done..].chunks(FRONT_CHUNK).enumerate() {
+            let entries: Vec<FrontEntry> = chunk
+                .par_iter()
+                .map(|p| {
+                    let e = self.entry(plan, p);
+                    st.inc(1);
+                    e
+                })
+                .collect();
+            for (k, e) in entries.into_iter().enumerate() {
+                if let Err(why) = &e.outcome {
+                    let i = done + c * FRONT_CHUNK + k;
+                    ctx.observer
+                        .note(&format!("front design {i}: re-evaluation failed: {why}"));
+                }
+                journal.append(e)?;
+            }
+        }
+        st.finish();
+        Ok(journal.records().to_vec())
+    }
+
+    /// One front design's entry.
+    fn entry(&self, plan: &Plan, p: &Point) -> FrontEntry {
+        // Kept from the search (not after a resume), or solved.
+        let kept = self.found.cache.as_ref().and_then(|c| c.take(&p.x));
+        let d = match kept.map_or_else(|| plan.evaluator.evaluate(&p.x, false), Ok) {
+            Ok(d) => d,
+            // The search evaluated it; a failure now would be a bug worth
+            // seeing, but not a reason to lose the run.
+            Err(e) => {
+                return FrontEntry {
+                    x: p.x.clone(),
+                    outcome: Err(e.to_string()),
+                };
+            }
+        };
+        let f = flown(&plan.evaluator, &p.x, &d, plan.target_lift);
+        let record = record(
+            None,
+            p.x.clone(),
+            &d,
+            f,
+            plan.target_lift,
+            Some(&self.reference),
+        );
+        FrontEntry {
+            x: p.x.clone(),
+            outcome: Ok(FrontOutcome {
+                record,
+                objectives: problems::pareto_objectives(&d),
+                feasible: d.constraints.feasible(),
+                mean_power: d.aero.as_ref().map_or(0.0, |a| a.summary.mean_power),
+            }),
         }
     }
-    kept
 }
 
 /// The designs of a screened front that no other one dominates at full
 /// fidelity, thinned by crowding to `size`, sorted by mean power.
-pub(crate) fn full_fidelity_front(
-    designs: Vec<(Vec<f64>, DesignEvaluation)>,
-    size: usize,
-) -> Vec<(Vec<f64>, DesignEvaluation)> {
+pub(crate) fn full_fidelity_front(entries: Vec<FrontEntry>, size: usize) -> Vec<FrontEntry> {
+    // A failed re-evaluation has no place in the re-ranked front.
+    let designs: Vec<(Vec<f64>, FrontOutcome)> = entries
+        .into_iter()
+        .filter_map(|e| Some((e.x, e.outcome.ok()?)))
+        .collect();
     let mut archive = moo_search::ParetoArchive::new(designs.len().max(1));
     for (x, d) in &designs {
-        let outcome = match problems::pareto_objectives(d) {
-            Some(o) if d.constraints.feasible() => Ok(moo_search::Evaluation::constrained(
-                o,
-                d.constraints.values.to_vec(),
+        let outcome = match &d.objectives {
+            Some(o) if d.feasible => Ok(moo_search::Evaluation::constrained(
+                o.clone(),
+                d.record.constraints.to_vec(),
             )),
             _ => Err(moo_search::EvalFailure::new(
                 "no full-fidelity aerodynamics",
@@ -246,13 +308,12 @@ pub(crate) fn full_fidelity_front(
         archive.insert(&moo_search::Point::from_outcome(x.clone(), outcome, 2, 6));
     }
     let kept = archive.reduced(size);
-    let mut out: Vec<(Vec<f64>, DesignEvaluation)> = designs
+    let mut out: Vec<(Vec<f64>, FrontOutcome)> = designs
         .into_iter()
         .filter(|(x, _)| kept.iter().any(|k| k.x == *x))
         .collect();
-    out.sort_by(|a, b| {
-        let power = |d: &DesignEvaluation| d.aero.as_ref().map_or(0.0, |a| a.summary.mean_power);
-        power(&a.1).total_cmp(&power(&b.1))
-    });
-    out
+    out.sort_by(|a, b| a.1.mean_power.total_cmp(&b.1.mean_power));
+    out.into_iter()
+        .map(|(x, o)| FrontEntry { x, outcome: Ok(o) })
+        .collect()
 }

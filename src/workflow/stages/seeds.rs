@@ -14,7 +14,7 @@ use crate::workflow::record::DesignRecord;
 /// Maximizes FTI_cr by pattern search from the baseline and from small
 /// deterministic perturbations of it (`seed_runs` runs of
 /// `seed_evaluations` each); keeps the feasible optima (checkpoint
-/// `seeds.json`, and `seeds.csv`).
+/// `seeds.json`, and `seeds.csv`; each finished run in `seeds.jsonl`).
 #[derive(Debug, Clone, Copy)]
 pub struct SeedStage<'a> {
     /// The baseline the runs start from.
@@ -42,19 +42,22 @@ impl WorkflowStage for SeedStage<'_> {
             bounds: design_bounds(&plan.evaluator)[..n_geo].to_vec(),
             progress: st.clone(),
         };
-        let mut out = Vec::new();
-        for run in 0..config.seed_runs {
+        // One journal line per run (its feasible optimum, or none), so a
+        // kill loses at most the run under way.
+        let mut journal = ctx.dir.journal::<Option<(Vec<f64>, f64)>>("seeds.jsonl")?;
+        let done = journal.records().len();
+        st.set_position(done as u64 * config.seed_evaluations);
+        for run in done..config.seed_runs {
             let x0 = perturbed(&self.base.x[..n_geo], run);
-            if let Some(seed) = best_feasible(&sp, x0, config.seed_evaluations)? {
-                out.push(seed);
-            }
+            journal.append(best_feasible(&sp, x0, config.seed_evaluations)?)?;
             // A run may stop early: count it as its whole budget.
             st.set_position((run as u64 + 1) * config.seed_evaluations);
         }
         st.finish();
+        let out: Seeds = journal.records().iter().flatten().cloned().collect();
         ctx.dir.write_json("seeds.json", &out)?;
         ctx.dir
-            .write_table("seeds.csv", &seed_table(&plan.names[..n_geo], &out))?;
+            .write_table("seeds.csv", &seed_table(&plan.columns[..n_geo], &out))?;
         Ok(out)
     }
 }
