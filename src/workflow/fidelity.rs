@@ -18,7 +18,7 @@
 //! The kinematic stages (seeds, kinematic tolerance study, singular shares)
 //! need no aerodynamics and are the same in both modes. Whether the cheap
 //! models are good enough is measured, not assumed: the
-//! `fidelity_agreement` example runs both modes on D, K and C and checks
+//! `fidelity` harness (flapmech-validation) runs both modes on D, K and C and checks
 //! the criteria of docs/results.md (hypervolume of the front, saving and
 //! torque change of the selected design, singular shares).
 

@@ -22,6 +22,7 @@ pub struct Command {
     aero: bool,
     fidelity: bool,
     run_help: Option<String>,
+    invocation: Option<String>,
 }
 
 /// The smallest critical LESP `--aero shedding=` takes. Published critical
@@ -510,6 +511,14 @@ pub enum Parsed {
 }
 
 impl Command {
+    /// How the usage text says to run the command (default `cargo run
+    /// --release --example <name> --`).
+    #[must_use]
+    pub fn invoked_as(mut self, invocation: &str) -> Self {
+        self.invocation = Some(invocation.to_string());
+        self
+    }
+
     /// A command named `name` (the example's name).
     pub fn new(name: &str, about: &str) -> Self {
         Self {
@@ -519,6 +528,7 @@ impl Command {
             aero: true,
             fidelity: true,
             run_help: None,
+            invocation: None,
         }
     }
 
@@ -557,8 +567,12 @@ impl Command {
     /// The usage text.
     pub fn usage(&self) -> String {
         let n = &self.name;
+        let invocation = self
+            .invocation
+            .clone()
+            .unwrap_or_else(|| format!("cargo run --release --example {n} --"));
         let mut u = format!(
-            "{about}\n\nusage: cargo run --release --example {n} -- [options]\n\noptions:\n",
+            "{about}\n\nusage: {invocation} [options]\n\noptions:\n",
             about = self.about
         );
         if let Some(f) = &self.file_default {
@@ -818,7 +832,21 @@ impl Command {
     /// usage for bad arguments (exit 2), and `error: <message>` for a failed
     /// run (exit 1).
     pub fn main(&self, body: impl FnOnce(RunArgs) -> Result<(), FlapError>) -> ExitCode {
-        match self.parse(std::env::args_os().skip(1)) {
+        self.main_from(std::env::args_os().skip(1), body)
+    }
+
+    /// [`Command::main`] on the arguments `args` (without the program
+    /// name): a subcommand of a program with several.
+    pub fn main_from<I, S>(
+        &self,
+        args: I,
+        body: impl FnOnce(RunArgs) -> Result<(), FlapError>,
+    ) -> ExitCode
+    where
+        I: IntoIterator<Item = S>,
+        S: Into<OsString>,
+    {
+        match self.parse(args) {
             Ok(Parsed::Help) => {
                 print!("{}", self.usage());
                 ExitCode::SUCCESS

@@ -2,7 +2,7 @@
 //! measurements (data and sources: `data/lev/README.md`). The bands are the
 //! measured agreement with a margin; what they pin is that shedding moves the
 //! model towards the references where the attached model misses them.
-//! Tables and figures: the facade's `lev_validation` example and
+//! Tables and figures: the `lev` harness of flapmech-validation and
 //! docs/validation.md.
 
 use std::f64::consts::PI;

@@ -172,6 +172,37 @@ impl Plan {
         v
     }
 
+    /// Design `x` as the workflow records a front design: evaluated with the
+    /// full model (aerodynamics even outside the constraints), a passive
+    /// wing flown at its own frequency, the values at the target lift and,
+    /// with `reference`, the savings against it. How a documented design
+    /// is evaluated again from its committed vector.
+    ///
+    /// # Errors
+    /// What the evaluation returns for a vector it cannot simulate; an
+    /// unusable result is kept in [`DesignRecord::aero_error`].
+    pub fn design_record(
+        &self,
+        x: &[f64],
+        reference: Option<&Reference>,
+    ) -> Result<DesignRecord, FlapError> {
+        let d = self.evaluator.evaluate(x, true)?;
+        let f = super::record::flown(&self.evaluator, x, &d, self.target_lift);
+        Ok(super::record::record(
+            None,
+            x.to_vec(),
+            &d,
+            f,
+            self.target_lift,
+            reference,
+        ))
+    }
+
+    /// The main tolerance band, on the design space's own crank.
+    pub fn tolerance(&self) -> ToleranceSettings {
+        self.tolerance
+    }
+
     /// The reference every saving is measured against: the baseline at the
     /// target lift.
     pub fn reference(&self, base: &DesignRecord) -> Reference {

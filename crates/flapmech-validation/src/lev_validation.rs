@@ -2,7 +2,7 @@
 //! against published Navier–Stokes results and measurements, beside the
 //! attached (Polhamus-suction) model, and its behaviour in hover.
 //!
-//! `cargo run --release --example lev_validation [-- --quick] [--out DIR]`
+//! `cargo run --release -p flapmech-validation -- lev [--quick] [--out DIR]`
 //! prints the tables of docs/validation.md ("Leading-edge vortex shedding")
 //! and writes CSV histories and SVG figures to DIR (default
 //! `results/lev_validation`). `--quick` uses coarser chords and skips the hover
@@ -35,13 +35,14 @@ use uvlm2d::{
     PitchRotation, SinusoidalSweep, SolverConfig, WakeLimit, solve,
 };
 
-fn main() -> std::process::ExitCode {
+pub(crate) fn main(args: Vec<std::ffi::OsString>) -> std::process::ExitCode {
     Command::new(
         "lev_validation",
         "Validates uvlm2d's leading-edge vortex shedding against published Navier-Stokes results and measurements.",
     )
     .without_aero()
-    .main(run)
+    .invoked_as("cargo run --release -p flapmech-validation -- lev")
+    .main_from(args, run)
 }
 
 /// A reference curve: abscissa and ordinate.
@@ -52,7 +53,7 @@ struct Curve {
 
 fn data_file(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("crates/uvlm2d/data/lev")
+        .join("../uvlm2d/data/lev")
         .join(name)
 }
 

@@ -1,6 +1,6 @@
 //! The 2-D UVLM (uvlm2d) against the 3-D vortex-ring UVLM (uvlm3d).
 //!
-//! `cargo run --release --example compare_2d_3d [-- --quick] [--out DIR] [--run DIR]`
+//! `cargo run --release -p flapmech-validation -- compare_2d_3d [--quick] [--out DIR] [--run DIR]`
 //!
 //! 1. The robofly in hover (Dickinson et al. 1999 kinematics, advanced,
 //!    symmetric and delayed rotation): the 3-D model on the robofly wing
@@ -42,7 +42,7 @@ const SWEEP_SAMPLES: usize = 720;
 const TARGET_LIFT_GF: f64 = 120.0;
 const DEFAULT_RUN: &str = "results/deng_pareto";
 
-fn main() -> std::process::ExitCode {
+pub(crate) fn main(args: Vec<std::ffi::OsString>) -> std::process::ExitCode {
     Command::new(
         "compare_2d_3d",
         "Compares the 2-D UVLM with the 3-D vortex-ring UVLM: the robofly in hover, and the D baseline (and a finished run's selected design) through the design evaluator.",
@@ -51,7 +51,8 @@ fn main() -> std::process::ExitCode {
     .with_run(
         "a finished workflow run (its result.json) whose selected design is also compared (default results/deng_pareto/, skipped when it holds no result.json)",
     )
-    .main(run)
+    .invoked_as("cargo run --release -p flapmech-validation -- compare_2d_3d")
+    .main_from(args, run)
 }
 
 /// Resolutions of one invocation.

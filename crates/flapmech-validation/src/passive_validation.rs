@@ -3,7 +3,7 @@
 //! re-run with tables and figures, and the Bergou et al. rotational power
 //! also with uvlm2d's leading-edge vortex shedding model.
 //!
-//! `cargo run --release --example passive_validation [-- --quick] [--out DIR]`
+//! `cargo run --release -p flapmech-validation -- passive [--quick] [--out DIR]`
 //!
 //! Writes `summary.md` (the tables), `bergou.csv`, `bergou_cycles.csv`,
 //! `ishihara.csv` and the figures `passive-validation-lead.svg` and
@@ -53,13 +53,14 @@ use uvlm2d::{
     FruitFlyPitch, Hover, LeadingEdge, PitchRotation, SinusoidalSweep, SolverConfig, solve,
 };
 
-fn main() -> std::process::ExitCode {
+pub(crate) fn main(args: Vec<std::ffi::OsString>) -> std::process::ExitCode {
     Command::new(
         "passive_validation",
         "Passive wing pitch against Bergou et al. 2007 (rotational power, attached and LEV-shedding models) and Ishihara et al. 2009 (phase against hinge stiffness): tables and figures.",
     )
     .without_aero()
-    .main(run)
+    .invoked_as("cargo run --release -p flapmech-validation -- passive")
+    .main_from(args, run)
 }
 
 /// The paper wing's mass ratio m̃ = m/(½ρc̄²R) and mass (kg): the 2-D strip
@@ -169,7 +170,7 @@ fn run(args: RunArgs) -> Result<(), FlapError> {
     let mut md = String::from("# Passive pitch against published studies\n\n");
     let _ = writeln!(
         md,
-        "Written by `cargo run --release --example passive_validation{}`; definitions in docs/conventions.md (\"Definitions used by the published-trend checks\"), discussion in docs/validation.md. Membrane wing: m = {:.4} g, m̃ = m/(½ρc̄²R) = {mass:.3}.\n",
+        "Written by `cargo run --release -p flapmech-validation -- passive{}`; definitions in docs/conventions.md (\"Definitions used by the published-trend checks\"), discussion in docs/validation.md. Membrane wing: m = {:.4} g, m̃ = m/(½ρc̄²R) = {mass:.3}.\n",
         if quick { " -- --quick" } else { "" },
         1e3 * m_kg
     );

@@ -15,7 +15,7 @@
 //! each study's selected pitch separates the pitch's share from the
 //! linkage's.
 //!
-//! `cargo run --release --example pitch_levers [-- --quick] [--aero shedding]`
+//! `cargo run --release -p flapmech-validation -- pitch_levers [--quick] [--aero shedding]`
 //! (the studies resume from `results/`; `--fresh` redoes them).
 
 use flapmech::FlapError;
@@ -34,13 +34,14 @@ use flapmech_app::report::write_report;
 use flapmech_app::run;
 use std::fmt::Write as _;
 
-fn main() -> std::process::ExitCode {
+pub(crate) fn main(args: Vec<std::ffi::OsString>) -> std::process::ExitCode {
     Command::new(
         "pitch_levers",
         "D's savings split into the linkage's, the wing kinematics' and a passive hinge's, by total power (sweep and pitch) at 120 gf.",
     )
     .without_fidelity()
-    .main(levers)
+    .invoked_as("cargo run --release -p flapmech-validation -- pitch_levers")
+    .main_from(args, levers)
 }
 
 /// The rotation shape the kinematics study starts from: the fruit fly's
@@ -71,7 +72,8 @@ fn study(args: &RunArgs, name: &str) -> WorkflowConfig {
 }
 
 /// One design flown at the target lift.
-struct Flown {
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
+pub(crate) struct Flown {
     frequency: f64,
     c_l: f64,
     plain: f64,
@@ -228,23 +230,45 @@ fn topology_levers(
     for (name, c, layout) in &designs {
         rows.push((name.clone(), fly(t, c.clone(), layout)?));
     }
-    let mut text = table(t, &rows, &results, args);
+    // The table's designs as docs/data/ holds them (`results` flies them
+    // again from there).
+    let data = LeversData {
+        what: format!(
+            "The designs of docs/results.md's {} levers table (\"The pitch's levers\"): each one's evaluator settings and layout, and what this harness recorded for it at 120 gf",
+            t.label()
+        ),
+        produced_by: "cargo run --release -p flapmech-validation -- pitch_levers".into(),
+        topology: t,
+        aero: format!("{:?}", args.aero),
+        designs: designs
+            .iter()
+            .zip(&rows)
+            .map(|((name, c, layout), (_, f))| LeverDesign {
+                name: name.clone(),
+                config: c.clone(),
+                layout: layout.clone(),
+                recorded: *f,
+            })
+            .collect(),
+    };
+    RunDir::create(&args.out)?.write_json(&format!("levers-{}.json", t.label()), &data)?;
+    let mut text = table(t, &rows, &args_label(args), args.quick);
+    text.push_str(&entries(t, &results));
     text.push_str(&other_models(t, &designs, args.quick)?);
     Ok(text)
 }
 
-fn table(
-    topology: Topology,
-    rows: &[(String, Flown)],
-    results: &[WorkflowResult],
-    args: &RunArgs,
-) -> String {
+/// How the table's header names the model and the budgets.
+fn args_label(args: &RunArgs) -> String {
+    format!("{:?}", args.aero)
+}
+
+fn table(topology: Topology, rows: &[(String, Flown)], aero: &str, quick: bool) -> String {
     let r0 = &rows[0].1;
     let mut t = format!(
-        "## {topology}\n\n{} at 120 gf per wing, total power (sweep and pitch), model `{:?}`{}.\n\n",
+        "## {topology}\n\n{} at 120 gf per wing, total power (sweep and pitch), model `{aero}`{}.\n\n",
         topology.label(),
-        args.aero,
-        if args.quick { ", quick budgets" } else { "" }
+        if quick { ", quick budgets" } else { "" }
     );
     t.push_str("| design | f* (Hz) | C̄_L (15 Hz) | P̄ plain (W) | saving | P̄⁺ (W) | saving | pitch share | τ0 (N·m) | change |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for (name, f) in rows {
@@ -262,6 +286,12 @@ fn table(
             100.0 * (f.torque / r0.torque - 1.0)
         );
     }
+    t
+}
+
+/// The selected designs' pitch entries of the three studies.
+fn entries(topology: Topology, results: &[WorkflowResult]) -> String {
+    let mut t = String::new();
     t.push_str("\nSelected designs' pitch entries:\n\n");
     for (r, name) in results.iter().zip(["fixed", "kinematics", "passive"]) {
         let n = topology.design_len();
@@ -367,4 +397,57 @@ fn other_models(
         );
     }
     Ok(t)
+}
+
+/// A documented levers table: the designs it flies and what was recorded.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub(crate) struct LeversData {
+    what: String,
+    produced_by: String,
+    topology: Topology,
+    /// The model the harness ran (`--aero`).
+    aero: String,
+    designs: Vec<LeverDesign>,
+}
+
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+struct LeverDesign {
+    name: String,
+    config: EvaluatorConfig,
+    layout: Vec<flapmech::topology::P2>,
+    recorded: Flown,
+}
+
+impl Flown {
+    fn all(&self) -> [f64; 6] {
+        [
+            self.frequency,
+            self.c_l,
+            self.plain,
+            self.positive,
+            self.pitch_share,
+            self.torque,
+        ]
+    }
+}
+
+/// The levers table flown again from its committed designs, and the
+/// largest relative difference from the recorded values. `quick` flies
+/// them with the quick run's coarse 2-D UVLM.
+pub(crate) fn regenerate(l: &LeversData, quick: bool) -> Result<(String, f64), FlapError> {
+    let mut rows = Vec::new();
+    let mut diff = 0.0_f64;
+    for d in &l.designs {
+        let mut c = d.config.clone();
+        if quick {
+            c.aero = WorkflowConfig::quick().aero;
+        }
+        let f = fly(l.topology, c, &d.layout)?;
+        diff = diff.max(crate::results::difference(&f.all(), &d.recorded.all()));
+        rows.push((d.name.clone(), f));
+    }
+    let mut t = format!("# The pitch's levers ({})\n\n", l.topology.label());
+    t.push_str(&table(l.topology, &rows, &l.aero, quick));
+    t.push('\n');
+    Ok((t, diff))
 }

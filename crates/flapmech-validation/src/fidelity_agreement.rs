@@ -16,7 +16,7 @@
 //! full run's own shortlist, the corrected cheap study against the full
 //! one (mean saving and torque change within 0.5 pp, same selection).
 //!
-//! `cargo run --release --example fidelity_agreement [-- --quick] [--out DIR]`
+//! `cargo run --release -p flapmech-validation -- fidelity [--quick] [--out DIR]`
 
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -25,7 +25,6 @@ use flapmech::FlapError;
 use flapmech::baseline::Baseline;
 use flapmech::evaluate::{AeroModel, Evaluator, EvaluatorConfig};
 use flapmech::output::RunDir;
-use flapmech::tolerance::Share;
 use flapmech::topology::Topology;
 use flapmech::wing_power::units;
 use flapmech::workflow::{
@@ -34,17 +33,19 @@ use flapmech::workflow::{
 };
 use flapmech_app::cli::{Command, RunArgs};
 use flapmech_app::report::write_report;
+use tolerance::Share;
 
 /// 95 % normal quantile of the Wilson intervals.
 const Z95: f64 = 1.959_964;
 
-fn main() -> std::process::ExitCode {
+pub(crate) fn main(args: Vec<std::ffi::OsString>) -> std::process::ExitCode {
     Command::new(
         "fidelity_agreement",
         "Runs the full and the multi-fidelity workflow for D, K and C and checks that they agree (front hypervolume, selected design, singular shares, tolerance differences).",
     )
     .without_fidelity()
-    .main(check)
+    .invoked_as("cargo run --release -p flapmech-validation -- fidelity")
+    .main_from(args, check)
 }
 
 fn example_name(t: Topology) -> &'static str {

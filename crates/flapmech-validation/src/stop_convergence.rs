@@ -2,7 +2,7 @@
 //! peak torque depend on the stops' contact stiffness and restitution, and
 //! on the time step (docs/validation.md, "Stop contact").
 //!
-//! `cargo run --release --example stop_convergence [-- --quick] [--out DIR]`
+//! `cargo run --release -p flapmech-validation -- stop_convergence [--quick] [--out DIR]`
 //! writes `stop_convergence.md` and `.csv`.
 
 use flapmech::FlapError;
@@ -16,13 +16,14 @@ use flapmech::wing_power::{CycleSummary, WingModel};
 use flapmech_app::cli::{Command, DEFAULT_HINGE_STIFFNESS, RunArgs};
 use std::fmt::Write as _;
 
-fn main() -> std::process::ExitCode {
+pub(crate) fn main(args: Vec<std::ffi::OsString>) -> std::process::ExitCode {
     Command::new(
         "stop_convergence",
         "The D baseline with a passive hinge: lift, total power and peak torque against the stops' contact stiffness, restitution and the time step.",
     )
     .without_aero()
-    .main(study)
+    .invoked_as("cargo run --release -p flapmech-validation -- stop_convergence")
+    .main_from(args, study)
 }
 
 /// One line of `stop_convergence.csv`.

@@ -11,7 +11,7 @@
 //! power (`...-stiffness-stop-positive/`); then compares baselines, fronts
 //! and selected designs and plots the pitch histories.
 //!
-//! `cargo run --release --example passive_pitch_pareto [-- --quick] [--pitch passive=<N·m/rad>] [--out DIR]`
+//! `cargo run --release -p flapmech-validation -- passive_pareto [--quick] [--pitch passive=<N·m/rad>] [--out DIR]`
 //!
 //! Writes `passive_vs_prescribed.md` and `pitch_histories.svg` (default
 //! `results/passive_pitch_pareto/`). The hinge stiffness is fixed for the
@@ -50,13 +50,14 @@ const STOP: StopVariable = StopVariable {
 /// study with [`STOP`] and the plain mean went to its 25° bound.
 const STOP_WIDE: StopVariable = flapmech_app::cli::DESIGN_STOP;
 
-fn main() -> std::process::ExitCode {
+pub(crate) fn main(args: Vec<std::ffi::OsString>) -> std::process::ExitCode {
     Command::new(
         "passive_pitch_pareto",
         "The D study with the wing pitching passively on a root hinge against the paper's prescribed pitch: fronts, selected designs, pitch histories.",
     )
     .without_fidelity()
-    .main(compare)
+    .invoked_as("cargo run --release -p flapmech-validation -- passive_pareto")
+    .main_from(args, compare)
 }
 
 fn compare(args: RunArgs) -> Result<(), FlapError> {
