@@ -4,18 +4,38 @@
 //! `cargo run --release -p uvlm3d --example convergence -- [cycles] [wake]`
 //! (`wake`: the wake-limit table instead, at the paper's mesh)
 
+mod common;
+
+use std::process::ExitCode;
+
 use uvlm3d::{Flapping, Rotation, SolverConfig, WakeLimit, Wing, solve};
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let cycles: f64 = match std::env::args().nth(1) {
-        Some(s) => s.parse()?,
-        None => 2.0,
-    };
+const USAGE: &str = "\
+Usage: convergence [CYCLES] [wake]
+
+Convergence of the robofly hover means (symmetric rotation, Re 136) in the
+lattice size and the time step; with `wake`, the wake-limit table at the
+paper's mesh instead. Means are over the last period.
+
+Arguments:
+  CYCLES      number of periods to run, a positive number (default 2)
+  wake        print the wake-limit table instead of the lattice table
+
+Options:
+  -h, --help  print this help and exit";
+
+fn main() -> ExitCode {
+    common::main("convergence", USAGE, ("CYCLES", 2.0, &["wake"]), |a| {
+        run(a.value, a.flags.iter().any(|f| f == "wake"))
+    })
+}
+
+fn run(cycles: f64, wake: bool) -> Result<(), Box<dyn std::error::Error>> {
     let wing = Wing::robofly();
     let r2 = wing.resolve()?.r2();
     let amp = Flapping::fruit_fly(1.0, Rotation::Symmetric).stroke_amplitude();
     let kin = Flapping::fruit_fly(2.0 * amp * r2, Rotation::Symmetric);
-    if std::env::args().nth(2).as_deref() == Some("wake") {
+    if wake {
         println!("wake kept (periods)  coarsened after   C_L(last)  C_D(last)  s/period");
         for (keep, coarse) in [
             (0.5, None),

@@ -3,13 +3,32 @@
 //!
 //! `cargo run --release -p uvlm3d --example fruit_fly_hover -- [cycles]`
 
+mod common;
+
+use std::process::ExitCode;
+
 use uvlm3d::{Flapping, Rotation, SolverConfig, Wing, solve};
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let cycles: f64 = match std::env::args().nth(1) {
-        Some(s) => s.parse()?,
-        None => 3.0,
-    };
+const USAGE: &str = "\
+Usage: fruit_fly_hover [CYCLES]
+
+The robofly wing on Dickinson et al.'s (1999) hover kinematics with advanced,
+symmetric and delayed rotation (paper mesh 9 x 15, Re 136): the (C_L, C_D)
+means of every whole period and the time per period.
+
+Arguments:
+  CYCLES      number of periods to run, a positive number (default 3)
+
+Options:
+  -h, --help  print this help and exit";
+
+fn main() -> ExitCode {
+    common::main("fruit_fly_hover", USAGE, ("CYCLES", 3.0, &[]), |a| {
+        run(a.value)
+    })
+}
+
+fn run(cycles: f64) -> Result<(), uvlm3d::Uvlm3dError> {
     let wing = Wing::robofly();
     let geometry = wing.resolve()?;
     for rotation in [Rotation::Advanced, Rotation::Symmetric, Rotation::Delayed] {

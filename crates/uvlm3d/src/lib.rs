@@ -36,6 +36,8 @@
 //! let sol = solve(&wing, &kin, &cfg)?;
 //! let m = sol.means().expect("periodic");
 //! assert!(m.c_l > 0.5 && m.c_l < 2.5);
+//! // Plumbing (rings conserve circulation by construction): the segment
+//! // grids handed to the kernel close.
 //! assert!(sol.history.kelvin_residual.iter().all(|r| *r < 1e-12));
 //! # Ok::<(), uvlm3d::Uvlm3dError>(())
 //! ```

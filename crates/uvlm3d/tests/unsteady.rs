@@ -1,6 +1,7 @@
 //! Time-marching solver against independent oracles: the steady lattice,
-//! Wagner's function, the impulse theorem, Kelvin's theorem, frame
-//! invariance and determinism.
+//! Wagner's function, the impulse theorem, lifting-surface theory for the
+//! shed circulation; and plumbing checks (the discrete Kelvin residual,
+//! which rings satisfy by construction), frame invariance and determinism.
 
 use uvlm3d::{
     Flapping, Fourier, KernelPrecision, Motion, Planform, Pose, Rotation, SolverConfig,
@@ -176,12 +177,72 @@ fn means_over_several_periods_average_the_periods() {
 
 #[test]
 fn kelvin_holds_with_truncation() {
+    // Plumbing, not physics: vortex rings conserve circulation by
+    // construction, so this residual (net Γ into every lattice corner) can
+    // only catch an indexing error in assembling the segment grids handed
+    // to the kernel, e.g. after truncation. The physics of the shed
+    // circulation is checked against an independent oracle by
+    // `shed_circulation_carries_the_lifting_surface_lift`.
     let wing = Wing::robofly();
     let kin = Flapping::fruit_fly(12.0, Rotation::Advanced);
     let sol = solve(&wing, &kin, &hover_cfg()).unwrap();
     let worst = worst_kelvin(&sol);
     assert!(worst < 1e-12, "{worst}");
     assert_eq!(*sol.history.wake_rows.last().unwrap(), 20);
+}
+
+#[test]
+fn shed_circulation_carries_the_lifting_surface_lift() {
+    // Oracle: lifting-surface theory, Tuck's (1993) AR 8 slope (his fit,
+    // good to about 1 % at AR 6–8, tests/steady.rs). An AR 8 rectangle
+    // started impulsively at 5° (8 × 30 rings, cosine spacing, frozen
+    // wake, one chordwise panel travelled per step, 25 chords): the
+    // circulation the wing has shed into the newest wake row (each strip's
+    // trailing-edge ring, by the Kutta condition its bound circulation),
+    // summed over the row's own widths, is the Kutta–Joukowski lift
+    // C_L = 2 Σ Γ_j Δr_j / S, independent of the pressure integration; it
+    // and the pressure C_L must both reach the lifting-surface lift. Band
+    // −1 % / +3.5 %: below, the fit's accuracy (the lattice converges from
+    // above, docs/validation.md); above, this lattice's discretization
+    // excess (+1.7 % in `steady_wing`, +1.3 % at 8 × 40 in the steady table)
+    // plus the start-up remainder and the sin α / α difference (0.1 %).
+    // Measured: +1.6 % (Kutta–Joukowski), +1.3 % (pressure).
+    let ar = 8.0;
+    let a = 5f64.to_radians();
+    let wing = Wing::new(Planform::Rectangular { aspect_ratio: ar });
+    let cfg = SolverConfig::default()
+        .with_lattice(8, 30)
+        .with_spacing(SpanSpacing::Cosine)
+        .with_time(0.125, 25.0)
+        .with_les_factor(0.0)
+        .with_wake_model(WakeModel::Frozen)
+        .with_wake_limit(WakeLimit::Unlimited);
+    let sol = solve(&wing, &Translation::new(a), &cfg).unwrap();
+    let w = &sol.wake;
+    let strips = w.row_len - 1;
+    let rows = w.gamma.len() / strips;
+    assert_eq!(rows, sol.history.t.len(), "one row shed per step");
+    let gamma = &w.gamma[(rows - 1) * strips..];
+    let corners = &w.points[(rows - 1) * w.row_len..];
+    let circulation: f64 = (0..strips)
+        .map(|j| {
+            let (p, q) = (corners[j], corners[j + 1]);
+            let width =
+                ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)).sqrt();
+            gamma[j] * width
+        })
+        .sum();
+    let kutta_joukowski = 2.0 * circulation / sol.area / a.sin();
+    let pressure = sol.history.c_l.last().unwrap() / (a.sin() * a.cos());
+    let pi = std::f64::consts::PI;
+    let tuck = 2.0 * pi - pi / ar * (ar.ln() + 2.5620) + 1.404 / (ar * ar) * (ar.ln() + 3.645);
+    println!(
+        "AR 8 slope: Kutta–Joukowski {kutta_joukowski:.4}, pressure {pressure:.4}, Tuck {tuck:.4}"
+    );
+    for (what, v) in [("Kutta–Joukowski", kutta_joukowski), ("pressure", pressure)] {
+        let r = v / tuck;
+        assert!((0.99..1.035).contains(&r), "{what}: {v} vs Tuck {tuck}");
+    }
 }
 
 #[test]
@@ -382,6 +443,9 @@ fn coarsening_halves_the_old_wake_and_keeps_kelvin() {
     let base = hover_cfg().with_wake_limit(WakeLimit::Cycles(1.5));
     let full = solve(&wing, &kin, &base).unwrap();
     let coarse = solve(&wing, &kin, &base.clone().with_wake_coarsening(0.5)).unwrap();
+    // Plumbing: merged rows must still close their rings (an indexing
+    // check, see `kelvin_holds_with_truncation`); the physics is the
+    // C_L comparison below.
     let worst = worst_kelvin(&coarse);
     assert!(worst < 1e-12, "{worst}");
     // 40 steps per period, 1.5 periods kept: 60 rows, of which the 40 older
@@ -425,7 +489,8 @@ fn the_mixed_kernel_reproduces_the_f64_impulsive_start() {
         d.history.c_l, m.history.c_l,
         "the kernels must differ in round-off"
     );
-    // Kelvin's theorem is a property of the rings, not of the sums.
+    // Plumbing: Kelvin's theorem is a property of the rings, not of the
+    // sums, so this only checks the mixed path's segment assembly.
     assert!(worst_kelvin(&m) < 1e-12);
 }
 
