@@ -6,10 +6,126 @@
 //! code, so a default build is fast on any x86-64 and correct everywhere.
 //! Results are identical for a given instruction set whatever the thread
 //! count (there is no threading inside a kernel).
+//!
+//! The instruction set can be forced for benchmarking and reproducibility,
+//! e.g. to time the AVX2 path on an AVX-512 machine or to compare results
+//! across machines: set the environment variable `UVLM2D_SIMD` to `v4`
+//! (AVX-512), `v3` (AVX2 + FMA), `scalar` or `auto` (the default) before the
+//! first solve, or call [`set_simd`] in code. See [`SimdLevel`].
 
 use std::f64::consts::TAU;
+use std::sync::atomic::{AtomicU8, Ordering};
 
 use pulp::{Arch, Simd, WithSimd};
+
+/// An instruction set the kernels can run on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SimdLevel {
+    /// AVX-512 (pulp's x86-64-v4), with the refined `vrsqrt14pd` 1/√q.
+    V4,
+    /// AVX2 + FMA (pulp's x86-64-v3), with a correctly rounded 1/√q.
+    V3,
+    /// Portable scalar code, with a correctly rounded 1/√q.
+    Scalar,
+}
+
+impl SimdLevel {
+    /// Parses a `UVLM2D_SIMD` value: `v4`, `v3` or `scalar` (any case);
+    /// `auto` (or an empty string) gives `Ok(None)`, the best available.
+    ///
+    /// # Errors
+    /// Any other value, returned as it was given.
+    pub fn parse(value: &str) -> Result<Option<Self>, String> {
+        match value.trim().to_ascii_lowercase().as_str() {
+            "" | "auto" => Ok(None),
+            "v4" => Ok(Some(Self::V4)),
+            "v3" => Ok(Some(Self::V3)),
+            "scalar" => Ok(Some(Self::Scalar)),
+            _ => Err(value.to_string()),
+        }
+    }
+}
+
+/// The requested instruction set: not yet read from the environment, auto,
+/// or a [`SimdLevel`].
+static REQUEST: AtomicU8 = AtomicU8::new(UNREAD);
+const UNREAD: u8 = 0;
+const AUTO: u8 = 1;
+const V4: u8 = 2;
+const V3: u8 = 3;
+const SCALAR: u8 = 4;
+
+fn encode(level: Option<SimdLevel>) -> u8 {
+    match level {
+        None => AUTO,
+        Some(SimdLevel::V4) => V4,
+        Some(SimdLevel::V3) => V3,
+        Some(SimdLevel::Scalar) => SCALAR,
+    }
+}
+
+/// Forces the instruction set of every kernel call and every solve started
+/// afterwards (a solve keeps the one it started with), process-wide;
+/// `None` restores the automatic choice. Overrides `UVLM2D_SIMD`. A level
+/// the CPU lacks gives the best one it has below it (V4 → V3 → scalar).
+///
+/// A benchmarking and reproducibility knob: the levels agree to round-off
+/// (the AVX-512 1/√q is accurate to 6e-13 relative, the others are
+/// correctly rounded), not bit for bit.
+pub fn set_simd(level: Option<SimdLevel>) {
+    REQUEST.store(encode(level), Ordering::Relaxed);
+}
+
+/// The request, read from `UVLM2D_SIMD` on first use. An unknown value is
+/// reported once on stderr and treated as `auto`.
+fn request() -> u8 {
+    let r = REQUEST.load(Ordering::Relaxed);
+    if r != UNREAD {
+        return r;
+    }
+    let from_env = match std::env::var("UVLM2D_SIMD") {
+        Ok(v) => SimdLevel::parse(&v).map_or_else(
+            |bad| {
+                eprintln!("uvlm2d: ignoring UVLM2D_SIMD={bad:?} (expected v4, v3, scalar or auto)");
+                AUTO
+            },
+            encode,
+        ),
+        Err(_) => AUTO,
+    };
+    // A concurrent `set_simd` wins over the environment.
+    match REQUEST.compare_exchange(UNREAD, from_env, Ordering::Relaxed, Ordering::Relaxed) {
+        Ok(_) => from_env,
+        Err(current) => current,
+    }
+}
+
+/// The instruction set the kernels dispatch to now: the best this CPU has,
+/// unless forced lower by [`set_simd`] or `UVLM2D_SIMD`.
+pub(crate) fn arch() -> Arch {
+    let best = Arch::new();
+    match request() {
+        SCALAR => Arch::Scalar,
+        #[cfg(target_arch = "x86_64")]
+        V3 => match best {
+            Arch::V4(_) => pulp::x86::V3::try_new().map_or(best, Arch::V3),
+            _ => best,
+        },
+        _ => best,
+    }
+}
+
+/// The instruction set the kernels run on now (see [`set_simd`]).
+#[must_use]
+pub fn simd_level() -> SimdLevel {
+    match arch() {
+        #[cfg(target_arch = "x86_64")]
+        Arch::V4(_) => SimdLevel::V4,
+        #[cfg(target_arch = "x86_64")]
+        Arch::V3(_) => SimdLevel::V3,
+        _ => SimdLevel::Scalar,
+    }
+}
 
 /// Adds to `(ux, uz)` the velocity every wake vortex induces on every other,
 /// visiting each pair once and applying equal and opposite contributions.
@@ -34,7 +150,7 @@ pub fn wake_self_induction(
     ux: &mut [f64],
     uz: &mut [f64],
 ) {
-    self_induction_with(Arch::new(), x, z, gamma, core2, ux, uz);
+    self_induction_with(arch(), x, z, gamma, core2, ux, uz);
 }
 
 pub(crate) fn self_induction_with(
@@ -521,7 +637,7 @@ pub fn wake_at_point(
     gamma: &[f64],
     core2: &[f64],
 ) -> (f64, f64) {
-    at_point_with(Arch::new(), px, pz, x, z, gamma, core2)
+    at_point_with(arch(), px, pz, x, z, gamma, core2)
 }
 
 pub(crate) fn at_point_with(
@@ -620,7 +736,7 @@ pub fn point_vortex_on_wake(
     ux: &mut [f64],
     uz: &mut [f64],
 ) {
-    on_wake_with(Arch::new(), px, pz, gamma, x, z, core2, ux, uz);
+    on_wake_with(arch(), px, pz, gamma, x, z, core2, ux, uz);
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -720,7 +836,7 @@ impl Kernel for OnWake<'_> {
 /// compiler cannot evaluate the loop at compile time.
 #[must_use]
 pub fn fma_probe(iterations: usize, seed: f64) -> (f64, u64) {
-    dispatch(Arch::new(), FmaProbe(iterations, seed))
+    dispatch(arch(), FmaProbe(iterations, seed))
 }
 
 struct FmaProbe(usize, f64);

@@ -86,6 +86,14 @@
 //! over threads for large wakes (`SolverConfig::parallel_min_wake`; off by
 //! default).
 //!
+//! Instruction set (a benchmarking and reproducibility knob): the pair
+//! kernels dispatch at run time to AVX-512, AVX2 + FMA or scalar code, the
+//! best the CPU has. The environment variable `UVLM2D_SIMD=v4|v3|scalar|auto`
+//! (read once, at the first kernel call) or [`kernel::set_simd`] forces a
+//! lower one, e.g. to time the AVX2 path on an AVX-512 machine;
+//! [`kernel::simd_level`] tells which one runs. The levels agree to
+//! round-off, not bit for bit (`tests/simd_level.rs`).
+//!
 //! Limits: the chord is rigid and flat, the flow 2D and inviscid apart from
 //! the core model; the LEV is modelled by suction analogy by default, or by
 //! discrete leading-edge vortex shedding with the LESP criterion

@@ -418,7 +418,7 @@ impl<'c> Stepper<'c> {
     ) -> Result<Self, UvlmError> {
         cfg.validate()?;
         let plan = plan(kin, cfg)?;
-        let arch = Arch::new();
+        let arch = crate::kernel::arch();
         let n = cfg.panels;
         let d = 1.0 / n as f64;
         let a = cfg.pivot;
