@@ -1,5 +1,11 @@
 //! Criterion benches of the uvlm2d crate: the wake self-induction kernel and
 //! full hover solves (paper standard case and a finer one).
+//!
+//! The kernels (and `uvlm_fma_peak`) run on the best instruction set of the
+//! CPU; `UVLM2D_SIMD=v3` (AVX2 + FMA) or `UVLM2D_SIMD=scalar` forces a lower
+//! one, e.g. `UVLM2D_SIMD=v3 cargo bench -p flapmech-benches --bench uvlm`.
+//! Without criterion, `cargo run --release -p uvlm2d --example simd_timing`
+//! times the kernel and the standard solve on every level (docs/performance.md).
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use std::hint::black_box;
 use uvlm2d::kernel::wake_self_induction;
