@@ -76,7 +76,8 @@ fn run(args: RunArgs) -> Result<(), FlapError> {
     );
     println!("{text}");
     out.write_text("tables.md", &text)?;
-    if !args.quick && !(worst <= AGREEMENT) {
+    // A NaN difference (a value lost) fails too.
+    if !args.quick && (worst.is_nan() || worst > AGREEMENT) {
         return Err(FlapError::Evaluation(format!(
             "a regenerated value differs from the recorded one by {worst:.1e} (relative), more than {AGREEMENT:e}: the code's results changed, so docs/results.md and docs/data/ need the run again"
         )));
