@@ -144,7 +144,7 @@ fn levers(args: RunArgs) -> Result<(), FlapError> {
     let runs_in = args.runs_root();
     let mut text = String::new();
     for t in Topology::ALL {
-        text.push_str(&topology_levers(t, &args, &runs_in)?);
+        text.push_str(&topology_levers(t, &args, &runs_in, &root)?);
         // Written as each topology finishes: a long run loses nothing.
         root.write_text("levers.md", &text)?;
     }
@@ -157,6 +157,7 @@ fn topology_levers(
     t: Topology,
     args: &RunArgs,
     runs_in: &std::path::Path,
+    root: &RunDir,
 ) -> Result<String, FlapError> {
     let mut results = Vec::new();
     for name in ["fixed", "kinematics", "passive"] {
@@ -232,6 +233,7 @@ fn topology_levers(
     }
     // The table's designs as docs/data/ holds them (`results` flies them
     // again from there).
+    let others = other_models(t, &designs, args.quick)?;
     let data = LeversData {
         what: format!(
             "The designs of docs/results.md's {} levers table (\"The pitch's levers\"): each one's evaluator settings and layout, and what this harness recorded for it at 120 gf",
@@ -250,11 +252,12 @@ fn topology_levers(
                 recorded: *f,
             })
             .collect(),
+        other_models: others.clone(),
     };
-    RunDir::create(&args.out)?.write_json(&format!("levers-{}.json", t.label()), &data)?;
+    root.write_json(&format!("levers-{}.json", t.label()), &data)?;
     let mut text = table(t, &rows, &args_label(args), args.quick);
     text.push_str(&entries(t, &results));
-    text.push_str(&other_models(t, &designs, args.quick)?);
+    text.push_str(&others);
     Ok(text)
 }
 
@@ -408,6 +411,10 @@ pub(crate) struct LeversData {
     /// The model the harness ran (`--aero`).
     aero: String,
     designs: Vec<LeverDesign>,
+    /// The table of the same designs under the other models, as the
+    /// harness printed it (compared as text: its own rounding).
+    #[serde(default)]
+    other_models: String,
 }
 
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
@@ -448,6 +455,18 @@ pub(crate) fn regenerate(l: &LeversData, quick: bool) -> Result<(String, f64), F
     }
     let mut t = format!("# The pitch's levers ({})\n\n", l.topology.label());
     t.push_str(&table(l.topology, &rows, &l.aero, quick));
+    let designs: Vec<_> = l
+        .designs
+        .iter()
+        .map(|d| (d.name.clone(), d.config.clone(), d.layout.clone()))
+        .collect();
+    let others = other_models(l.topology, &designs, quick)?;
+    if !quick && others != l.other_models {
+        // Printed to two or three digits: any change is a change.
+        diff = f64::INFINITY;
+        t.push_str("\n(The other models' table below differs from the recorded one.)\n");
+    }
+    t.push_str(&others);
     t.push('\n');
     Ok((t, diff))
 }

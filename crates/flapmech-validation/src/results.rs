@@ -124,6 +124,18 @@ pub(crate) struct WorkflowData {
     baseline: Design,
     /// `None` when the run selected no design.
     selected: Option<Selected>,
+    /// The whole Pareto set: each design's vector and what the run recorded
+    /// for it (saving, C̄_L, singular share at the main band).
+    #[serde(default)]
+    front: Vec<FrontDesign>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct FrontDesign {
+    x: Vec<f64>,
+    saving_pct: f64,
+    c_l: f64,
+    singular_pct: f64,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -252,6 +264,17 @@ fn export(run: &Path, out: &RunDir) -> Result<(), FlapError> {
             recorded: Values::of(&r.baseline),
         },
         selected,
+        front: r
+            .pareto
+            .iter()
+            .zip(&r.tolerance)
+            .map(|(d, t)| FrontDesign {
+                x: d.x.clone(),
+                saving_pct: d.power_saving_pct,
+                c_l: d.c_l,
+                singular_pct: t.stats.singular_pct,
+            })
+            .collect(),
     };
     let name = format!("workflow-{}.json", r.label);
     out.write_json(&name, &w)?;
@@ -343,7 +366,61 @@ fn workflow_tables(w: &WorkflowData, quick: bool) -> Result<(String, f64), FlapE
         );
     }
     t.push('\n');
-    Ok((t, diff))
+    let (f, d) = front_summary(w, &plan, &reference, quick)?;
+    t.push_str(&f);
+    Ok((t, diff.max(d)))
+}
+
+/// The whole front again: its best saving, C̄_L range and singular shares
+/// at the main band (docs/results.md's "across the whole front").
+fn front_summary(
+    w: &WorkflowData,
+    plan: &flapmech::workflow::stages::Plan,
+    reference: &flapmech::workflow::Reference,
+    quick: bool,
+) -> Result<(String, f64), FlapError> {
+    if w.front.is_empty() {
+        return Ok((String::new(), 0.0));
+    }
+    // A quick check of the path needs only a few designs.
+    let front = if quick {
+        &w.front[..w.front.len().min(3)]
+    } else {
+        &w.front[..]
+    };
+    let mut now = Vec::new();
+    let mut recorded = Vec::new();
+    for (i, f) in front.iter().enumerate() {
+        let d = plan.design_record(&f.x, Some(reference))?;
+        let k = tolerance_study_with_progress(
+            &*plan.evaluator().for_design(&f.x)?,
+            i,
+            &d.layout,
+            plan.tolerance(),
+            None,
+            &|| {},
+        )?;
+        now.extend([d.power_saving_pct, d.c_l, k.stats.singular_pct]);
+        recorded.extend([f.saving_pct, f.c_l, f.singular_pct]);
+    }
+    let col = |v: &[f64], j: usize| -> Vec<f64> { v.iter().skip(j).step_by(3).copied().collect() };
+    let (saving, c_l, singular) = (col(&now, 0), col(&now, 1), col(&now, 2));
+    let max = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
+    let text = format!(
+        "{}: across the whole front ({} designs), best saving at {} gf {:.2} %, C̄_L {:.2}–{:.2}, singular share at ±{} mm {:.0}–{:.0} % (mean {:.1} %).\n\n",
+        w.topology.label(),
+        front.len(),
+        w.config.target_lift_gf,
+        max(&saving),
+        min(&c_l),
+        max(&c_l),
+        plan.tolerance().tolerance_mm,
+        min(&singular),
+        max(&singular),
+        singular.iter().sum::<f64>() / singular.len() as f64
+    );
+    Ok((text, difference(&now, &recorded)))
 }
 
 #[cfg(test)]
