@@ -246,15 +246,20 @@ fn export(run: &Path, out: &RunDir) -> Result<(), FlapError> {
     });
     let w = WorkflowData {
         what: format!(
-            "The {} workflow run quoted in docs/results.md (paper Tab. 3 and Tab. 4): settings, the baseline's and the selected design's vectors, and what the run recorded",
-            r.label
+            "The {} workflow run ({}) quoted in docs/results.md: settings, the baseline's, the selected design's and the whole front's vectors, and what the run recorded",
+            r.label,
+            model_name(&r.config.aero)
         ),
         produced_by: format!(
-            "cargo run --release --example {}",
+            "cargo run --release --example {}{}",
             match topology {
                 Topology::D => "deng_pareto",
                 Topology::K => "karasek_pareto",
                 Topology::C => "coleman_pareto",
+            },
+            match model_tag(&r.config.aero).as_str() {
+                "" => String::new(),
+                t => format!(" -- --aero {}", &t[1..]),
             }
         ),
         topology,
@@ -276,7 +281,8 @@ fn export(run: &Path, out: &RunDir) -> Result<(), FlapError> {
             })
             .collect(),
     };
-    let name = format!("workflow-{}.json", r.label);
+    let name = format!("workflow-{}{}.json", r.label, model_tag(&r.config.aero));
+
     out.write_json(&name, &w)?;
     println!("wrote {}", out.file(&name).display());
     Ok(())
@@ -295,8 +301,9 @@ fn workflow_tables(w: &WorkflowData, quick: bool) -> Result<(String, f64), FlapE
     let reference = plan.reference(&base);
     let mut diff = difference(&Values::of(&base).all(), &w.baseline.recorded.all());
     let mut t = format!(
-        "## {}: baseline vs selected at {} gf per wing (paper Tab. 4)\n\n| design | C̄_L | φ0 (deg) | f (Hz) | P̄ (W) | τ0 (kg·cm) | FTI_cr |\n|---|---|---|---|---|---|---|\n",
+        "## {} ({}): baseline vs selected at {} gf per wing (paper Tab. 4)\n\n| design | C̄_L | φ0 (deg) | f (Hz) | P̄ (W) | τ0 (kg·cm) | FTI_cr |\n|---|---|---|---|---|---|---|\n",
         w.topology.label(),
+        model_name(&w.config.aero),
         config.target_lift_gf
     );
     let row = |t: &mut String, name: &str, v: Values| {
@@ -323,8 +330,9 @@ fn workflow_tables(w: &WorkflowData, quick: bool) -> Result<(String, f64), FlapE
     );
     let _ = write!(
         t,
-        "\n## {}: the selected design in its tolerance bands (paper Tab. 3)\n\n| tolerance (mm) | singular % | amplitude violation % | FTI violation % | P̄ decrease % | τ0 increase % |\n|---|---|---|---|---|---|\n",
-        w.topology.label()
+        "\n## {} ({}): the selected design in its tolerance bands (paper Tab. 3)\n\n| tolerance (mm) | singular % | amplitude violation % | FTI violation % | P̄ decrease % | τ0 increase % |\n|---|---|---|---|---|---|\n",
+        w.topology.label(),
+        model_name(&w.config.aero)
     );
     let evaluator = plan.evaluator().for_design(&d.x)?;
     let bands = [
@@ -408,8 +416,9 @@ fn front_summary(
     let max = |v: &[f64]| v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let min = |v: &[f64]| v.iter().copied().fold(f64::INFINITY, f64::min);
     let text = format!(
-        "{}: across the whole front ({} designs), best saving at {} gf {:.2} %, C̄_L {:.2}–{:.2}, singular share at ±{} mm {:.0}–{:.0} % (mean {:.1} %).\n\n",
+        "{} ({}): across the whole front ({} designs), best saving at {} gf {:.2} %, C̄_L {:.2}–{:.2}, singular share at ±{} mm {:.0}–{:.0} % (mean {:.1} %).\n\n",
         w.topology.label(),
+        model_name(&w.config.aero),
         front.len(),
         w.config.target_lift_gf,
         max(&saving),
@@ -452,5 +461,31 @@ mod tests {
         for f in data_files(&data_dir(), "levers-").unwrap() {
             let _: pitch_levers::LeversData = read(&f).unwrap();
         }
+    }
+}
+
+/// The model's name in headings.
+fn model_name(m: &flapmech::evaluate::AeroModel) -> &'static str {
+    use flapmech::evaluate::AeroModel;
+    match m {
+        AeroModel::Uvlm(c) if matches!(c.leading_edge, uvlm2d::LeadingEdge::Shedding { .. }) => {
+            "2-D UVLM with shedding"
+        }
+        AeroModel::Uvlm(_) => "2-D UVLM with suction",
+        AeroModel::QuasiSteady => "quasi-steady",
+        AeroModel::Uvlm3d(_) => "3-D UVLM",
+    }
+}
+
+/// The model's tag in file names (`""` for the default suction UVLM).
+fn model_tag(m: &flapmech::evaluate::AeroModel) -> String {
+    use flapmech::evaluate::AeroModel;
+    match m {
+        AeroModel::Uvlm(c) => match c.leading_edge {
+            uvlm2d::LeadingEdge::Shedding { lesp_crit } => format!("-shedding{lesp_crit}"),
+            _ => String::new(),
+        },
+        AeroModel::QuasiSteady => "-quasi-steady".into(),
+        AeroModel::Uvlm3d(_) => "-uvlm3d".into(),
     }
 }
