@@ -432,6 +432,32 @@ fn front_summary(
     Ok((text, difference(&now, &recorded)))
 }
 
+/// The model's name in headings.
+fn model_name(m: &flapmech::evaluate::AeroModel) -> &'static str {
+    use flapmech::evaluate::AeroModel;
+    match m {
+        AeroModel::Uvlm(c) if matches!(c.leading_edge, uvlm2d::LeadingEdge::Shedding { .. }) => {
+            "2-D UVLM with shedding"
+        }
+        AeroModel::Uvlm(_) => "2-D UVLM with suction",
+        AeroModel::QuasiSteady => "quasi-steady",
+        AeroModel::Uvlm3d(_) => "3-D UVLM",
+    }
+}
+
+/// The model's tag in file names (`""` for the default suction UVLM).
+fn model_tag(m: &flapmech::evaluate::AeroModel) -> String {
+    use flapmech::evaluate::AeroModel;
+    match m {
+        AeroModel::Uvlm(c) => match c.leading_edge {
+            uvlm2d::LeadingEdge::Shedding { lesp_crit } => format!("-shedding{lesp_crit}"),
+            _ => String::new(),
+        },
+        AeroModel::QuasiSteady => "-quasi-steady".into(),
+        AeroModel::Uvlm3d(_) => "-uvlm3d".into(),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -461,31 +487,5 @@ mod tests {
         for f in data_files(&data_dir(), "levers-").unwrap() {
             let _: pitch_levers::LeversData = read(&f).unwrap();
         }
-    }
-}
-
-/// The model's name in headings.
-fn model_name(m: &flapmech::evaluate::AeroModel) -> &'static str {
-    use flapmech::evaluate::AeroModel;
-    match m {
-        AeroModel::Uvlm(c) if matches!(c.leading_edge, uvlm2d::LeadingEdge::Shedding { .. }) => {
-            "2-D UVLM with shedding"
-        }
-        AeroModel::Uvlm(_) => "2-D UVLM with suction",
-        AeroModel::QuasiSteady => "quasi-steady",
-        AeroModel::Uvlm3d(_) => "3-D UVLM",
-    }
-}
-
-/// The model's tag in file names (`""` for the default suction UVLM).
-fn model_tag(m: &flapmech::evaluate::AeroModel) -> String {
-    use flapmech::evaluate::AeroModel;
-    match m {
-        AeroModel::Uvlm(c) => match c.leading_edge {
-            uvlm2d::LeadingEdge::Shedding { lesp_crit } => format!("-shedding{lesp_crit}"),
-            _ => String::new(),
-        },
-        AeroModel::QuasiSteady => "-quasi-steady".into(),
-        AeroModel::Uvlm3d(_) => "-uvlm3d".into(),
     }
 }
