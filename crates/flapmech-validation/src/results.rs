@@ -226,24 +226,32 @@ fn export(run: &Path, out: &RunDir) -> Result<(), FlapError> {
         .into_iter()
         .find(|t| t.label() == r.label)
         .ok_or_else(|| FlapError::Config(format!("{}: not a run of D, K or C", run.display())))?;
-    let selected = r.selected.map(|i| {
-        let d = &r.pareto[i];
-        let band = |records: &[flapmech::workflow::ToleranceRecord]| {
-            records
+    let selected = match r.selected {
+        None => None,
+        Some(i) => {
+            let d = &r.pareto[i];
+            // The rule selects from the shortlist's aerodynamic studies.
+            let band = r
+                .shortlist
                 .iter()
                 .find(|x| x.stats.design == i)
-                .map(|x| x.stats.clone())
-        };
-        Selected {
-            index: i,
-            design: Design {
-                x: d.x.clone(),
-                recorded: Values::of(d),
-            },
-            band: band(&r.shortlist).unwrap_or_else(|| r.tolerance[i].stats.clone()),
-            recheck: r.recheck.as_ref().map(|x| x.stats.clone()),
+                .ok_or_else(|| {
+                    FlapError::Config(format!(
+                        "{}: the selected design #{i} has no shortlist study",
+                        run.display()
+                    ))
+                })?;
+            Some(Selected {
+                index: i,
+                design: Design {
+                    x: d.x.clone(),
+                    recorded: Values::of(d),
+                },
+                band: band.stats.clone(),
+                recheck: r.recheck.as_ref().map(|x| x.stats.clone()),
+            })
         }
-    });
+    };
     let w = WorkflowData {
         what: format!(
             "The {} workflow run ({}) quoted in docs/results.md: settings, the baseline's, the selected design's and the whole front's vectors, and what the run recorded",

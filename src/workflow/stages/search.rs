@@ -204,7 +204,6 @@ pub(crate) struct FrontOutcome {
     record: DesignRecord,
     /// The search's objectives at full fidelity (`None`: unusable).
     objectives: Option<Vec<f64>>,
-    feasible: bool,
     /// The design-frequency mean power (0 without aerodynamics), the
     /// re-ranked front's order.
     #[serde(deserialize_with = "crate::workflow::robust::nan_from_null")]
@@ -279,7 +278,6 @@ impl FrontStage {
             outcome: Ok(FrontOutcome {
                 record,
                 objectives: problems::pareto_objectives(&d),
-                feasible: d.constraints.feasible(),
                 mean_power: d.aero.as_ref().map_or(0.0, |a| a.summary.mean_power),
             }),
         }
@@ -297,10 +295,9 @@ pub(crate) fn full_fidelity_front(entries: Vec<FrontEntry>, size: usize) -> Vec<
     let mut archive = moo_search::ParetoArchive::new(designs.len().max(1));
     for (x, d) in &designs {
         let outcome = match &d.objectives {
-            Some(o) if d.feasible => Ok(moo_search::Evaluation::constrained(
-                o.clone(),
-                d.record.constraints.to_vec(),
-            )),
+            Some(o) if d.record.constraints.iter().all(|g| *g <= 0.0) => Ok(
+                moo_search::Evaluation::constrained(o.clone(), d.record.constraints.to_vec()),
+            ),
             _ => Err(moo_search::EvalFailure::new(
                 "no full-fidelity aerodynamics",
             )),
