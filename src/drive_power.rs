@@ -99,16 +99,33 @@ pub fn prescribed_pitch_power<K: Kinematics + ?Sized>(
     } else {
         1.0
     };
+    pitch_power_with_moment(kin, &history.t[steps.clone()], &moment[steps], chord, dt)
+}
+
+/// The pitch's power at instants `t` of a prescribed pitch whose whole
+/// aerodynamic moment about the pitch axis is `moment` (C_M, same
+/// convention as [`uvlm2d::pitch_analysis::aerodynamic_moment`]), for any
+/// aerodynamic model: the pivot's coupling F̃_c Ω̃ plus the actuation M α̇
+/// (see [`prescribed_pitch_power`]). α̈ is a central difference over
+/// 10⁻³ `dt`.
+#[must_use]
+pub fn pitch_power_with_moment<K: Kinematics + ?Sized>(
+    kin: &K,
+    t: &[f64],
+    moment: &[f64],
+    chord: ChordInertia,
+    dt: f64,
+) -> Vec<f64> {
     let h = 1e-3 * dt;
-    steps
-        .map(|k| {
-            let t = history.t[k];
+    t.iter()
+        .zip(moment)
+        .map(|(&t, &moment)| {
             let s = kin.state(t);
             let accel = (kin.state(t + h).alpha_dot - kin.state(t - h).alpha_dot) / (2.0 * h);
             let az = kin.vertical_acceleration(t);
             let (sa, ca) = s.alpha.sin_cos();
             let inertial = chord.static_moment * (az * ca - s.du * sa);
-            let actuation = chord.inertia * accel - moment[k] - inertial;
+            let actuation = chord.inertia * accel - moment - inertial;
             let f = coupling_force(chord.static_moment, s.alpha, s.alpha_dot, accel);
             f * s.u + actuation * s.alpha_dot
         })

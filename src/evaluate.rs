@@ -66,13 +66,20 @@ pub enum AeroModel {
     /// phase, so the inertial power and every summary are computed as for
     /// the other models.
     Uvlm3d(uvlm3d::SolverConfig),
+    /// The viscous reference [`ns2d`]: the chord as a thin ellipse in the
+    /// same sweep and prescribed pitch as the 2-D UVLM, at the design's
+    /// Reynolds number unless [`crate::viscous::Ns2dModel::reynolds`] sets
+    /// one. Seconds to minutes per cycle: for evaluating given designs,
+    /// not for the search. Its moment about the pitch axis gives the
+    /// pitch's power as the 2-D UVLM's does.
+    Ns2d(crate::viscous::Ns2dModel),
 }
 
 const STIFFNESS_NEEDS_PASSIVE: &str =
     "the hinge stiffness and stop angle are design variables only with a passive pitch";
 const STOP_NEEDS_STOPS: &str =
     "the stop angle is a design variable only with a passive hinge that has stops";
-const PASSIVE_NEEDS_UVLM: &str = "a passive pitch is integrated by the 2-D UVLM only (--aero suction or shedding); the quasi-steady and 3-D models have no pitch dynamics";
+const PASSIVE_NEEDS_UVLM: &str = "a passive pitch is integrated by the 2-D UVLM only (--aero suction or shedding); the quasi-steady, 3-D and viscous models have no pitch dynamics";
 
 /// Refuses a pitch that `aero` cannot integrate, or a passive hinge (and
 /// its stiffness variable's bounds) outside the physical range of
@@ -132,7 +139,9 @@ fn check_accounting(config: &mut EvaluatorConfig) -> Result<(), FlapError> {
 /// [`FlapError::Config`] for [`PowerAccounting::Total`] with the
 /// quasi-steady or 3-D model.
 pub fn check_total_power(aero: &AeroModel, accounting: PowerAccounting) -> Result<(), FlapError> {
-    if accounting == PowerAccounting::Total && !matches!(aero, AeroModel::Uvlm(_)) {
+    if accounting == PowerAccounting::Total
+        && !matches!(aero, AeroModel::Uvlm(_) | AeroModel::Ns2d(_))
+    {
         return Err(FlapError::Config(
             "the total power (sweep and pitch) needs the pitch moment of the 2-D UVLM (--aero suction or shedding); the quasi-steady and 3-D models give the sweep's power only".into(),
         ));
@@ -700,11 +709,37 @@ impl Evaluator {
                     pitch_power,
                 }
             }
-            AeroModel::QuasiSteady | AeroModel::Uvlm3d(_) if !c.pitch_model.is_prescribed() => {
+            AeroModel::QuasiSteady | AeroModel::Uvlm3d(_) | AeroModel::Ns2d(_)
+                if !c.pitch_model.is_prescribed() =>
+            {
                 return Err(FlapError::Config(
                     "passive pitch is integrated by the 2-D UVLM only (--aero suction or shedding)"
                         .into(),
                 ));
+            }
+            AeroModel::Ns2d(m) => {
+                let re = match m.reynolds {
+                    Some(re) => re,
+                    None => c.wing.reynolds_number(flapping)?,
+                };
+                let out = crate::viscous::solve_cycle(&kin, re, m)?;
+                let chord = self.chord_inertia(m.pivot);
+                let pitch_power =
+                    drive_power::pitch_power_with_moment(&kin, &out.t, &out.c_m, chord, out.dt);
+                let mut h = SweepHistory {
+                    pitch_power,
+                    ..SweepHistory::default()
+                };
+                for (k, &t) in out.t.iter().enumerate() {
+                    let s = uvlm2d::Kinematics::state(&kin, t);
+                    h.t.push(t);
+                    h.sweep.push(s.u);
+                    h.sweep_accel.push(s.du);
+                    h.alpha.push(s.alpha);
+                    h.c_l.push(out.c_l[k]);
+                    h.c_h.push(out.c_h[k]);
+                }
+                h
             }
             AeroModel::QuasiSteady => {
                 let spline = kin.sweep.spline();

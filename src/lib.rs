@@ -1,12 +1,13 @@
 //! flapmech: design of flapping-wing mechanisms for micro air vehicles.
 //!
-//! The facade composes six independent solver crates, re-exported here:
+//! The facade composes seven independent solver crates, re-exported here:
 //!
 //! | crate | role |
 //! |---|---|
 //! | [`linkage_fem`] | one-DOF planar linkage → output angle φ(θ), MA, FTI (truss-element FEM) |
 //! | [`uvlm2d`] | sweep and pitch → force coefficients (2D extended UVLM) |
 //! | [`uvlm3d`] | stroke and pitch of a whole wing → force and torque coefficients (3-D vortex-ring UVLM; [`evaluate::AeroModel::Uvlm3d`]) |
+//! | [`ns2d`] | the chord's motion → viscous force and moment coefficients (2-D Navier–Stokes, the reference; [`evaluate::AeroModel::Ns2d`]) |
 //! | [`wing_power`] | coefficients → lift, power, torque; frequency scaling; quasi-steady model |
 //! | [`moo_search`] | pattern search, Pareto pattern search, NSGA-II, indicators |
 //! | [`tolerance`] | Sobol tolerance bands and robustness statistics |
@@ -57,6 +58,7 @@
 
 pub use linkage_fem;
 pub use moo_search;
+pub use ns2d;
 pub use tolerance;
 pub use uvlm2d;
 pub use uvlm3d;
@@ -74,6 +76,7 @@ pub mod pitch;
 pub mod prescribed;
 pub mod space;
 pub mod topology;
+pub mod viscous;
 pub mod workflow;
 
 pub use error::FlapError;

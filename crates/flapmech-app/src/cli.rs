@@ -20,6 +20,7 @@ pub struct Command {
     about: String,
     file_default: Option<PathBuf>,
     aero: bool,
+    viscous: bool,
     fidelity: bool,
     run_help: Option<String>,
     invocation: Option<String>,
@@ -50,6 +51,11 @@ pub enum AeroChoice {
     /// The 3-D vortex-ring UVLM of `uvlm3d` (several times slower than the
     /// 2-D one).
     Uvlm3d,
+    /// The viscous reference `ns2d`, at the design's Reynolds number or at
+    /// the one given (`ns2d=<Re>`). Only commands that evaluate given
+    /// designs take it ([`Command::allows_viscous`]): it is far too slow
+    /// for a search.
+    Ns2d(Option<f64>),
 }
 
 impl AeroChoice {
@@ -58,7 +64,7 @@ impl AeroChoice {
     pub fn parse(text: &str) -> Result<Self, FlapError> {
         let bad = || {
             FlapError::Usage(format!(
-                "--aero takes suction, quasi-steady, uvlm3d or shedding=<critical LESP>, not `{text}`"
+                "--aero takes suction, quasi-steady, uvlm3d, shedding=<critical LESP> or ns2d[=<Re>], not `{text}`"
             ))
         };
         match text {
@@ -66,6 +72,17 @@ impl AeroChoice {
             "quasi-steady" => Ok(Self::QuasiSteady),
             "uvlm3d" => Ok(Self::Uvlm3d),
             "shedding" => Ok(Self::Shedding(uvlm2d::lesp::THIN_PLATE_LESP_CRIT)),
+            "ns2d" => Ok(Self::Ns2d(None)),
+            _ if text.starts_with("ns2d=") => {
+                let v = &text["ns2d=".len()..];
+                let re: f64 = v.parse().map_err(|_| bad())?;
+                if !(re.is_finite() && (1.0..=1e5).contains(&re)) {
+                    return Err(FlapError::Usage(format!(
+                        "the viscous model's Reynolds number must be from 1 to 1e5, got {v}"
+                    )));
+                }
+                Ok(Self::Ns2d(Some(re)))
+            }
             _ => {
                 let v = text.strip_prefix("shedding=").ok_or_else(bad)?;
                 let c: f64 = v.parse().map_err(|_| bad())?;
@@ -86,6 +103,8 @@ impl AeroChoice {
             Self::Shedding(c) => Some(format!("shedding{c}")),
             Self::QuasiSteady => Some("quasi-steady".into()),
             Self::Uvlm3d => Some("uvlm3d".into()),
+            Self::Ns2d(None) => Some("ns2d".into()),
+            Self::Ns2d(Some(re)) => Some(format!("ns2d-re{re}")),
         }
     }
 
@@ -99,7 +118,7 @@ impl AeroChoice {
         use flapmech::evaluate::AeroModel;
         let uvlm = match &config.aero {
             AeroModel::Uvlm(c) => c.clone(),
-            AeroModel::QuasiSteady | AeroModel::Uvlm3d(_) => uvlm2d::SolverConfig::default(),
+            _ => uvlm2d::SolverConfig::default(),
         };
         config.aero = match self {
             Self::Suction => AeroModel::Uvlm(uvlm.with_leading_edge(uvlm2d::LeadingEdge::Attached)),
@@ -112,6 +131,20 @@ impl AeroChoice {
                 _ if quick => flapmech::workflow::WorkflowConfig::quick_uvlm3d(),
                 _ => uvlm3d::SolverConfig::default(),
             }),
+            Self::Ns2d(re) => {
+                let mut m = match &config.aero {
+                    AeroModel::Ns2d(m) => *m,
+                    _ if quick => flapmech::viscous::Ns2dModel::default()
+                        .with_grid(64, 48)
+                        .with_steps_per_period(1600)
+                        .with_cycles(2),
+                    _ => flapmech::viscous::Ns2dModel::default(),
+                };
+                if let Some(re) = re {
+                    m = m.with_reynolds(*re);
+                }
+                AeroModel::Ns2d(m)
+            }
         };
     }
 }
@@ -526,6 +559,7 @@ impl Command {
             about: about.to_string(),
             file_default: None,
             aero: true,
+            viscous: false,
             fidelity: true,
             run_help: None,
             invocation: None,
@@ -545,6 +579,14 @@ impl Command {
     #[must_use]
     pub fn without_aero(mut self) -> Self {
         self.aero = false;
+        self
+    }
+
+    /// Accepts `--aero ns2d[=<Re>]`, the viscous reference: for commands
+    /// that evaluate given designs (a search refuses it).
+    #[must_use]
+    pub fn allows_viscous(mut self) -> Self {
+        self.viscous = true;
         self
     }
 
@@ -720,6 +762,13 @@ impl Command {
                 Arg::Long("aero") if self.aero => {
                     let v = flag_value(&mut p, "aero")?;
                     aero = AeroChoice::parse(&v.to_string_lossy())?;
+                    if matches!(aero, AeroChoice::Ns2d(_)) && !self.viscous {
+                        return Err(FlapError::Usage(format!(
+                            "{} searches designs, and the viscous model (--aero ns2d) takes minutes per design: \
+                             re-evaluate the designs a run found with `cargo run --release -p flapmech-validation -- ns2d_designs`",
+                            self.name
+                        )));
+                    }
                 }
                 Arg::Long("fidelity") if self.aero && self.fidelity => {
                     let v = flag_value(&mut p, "fidelity")?;
@@ -940,6 +989,40 @@ mod tests {
         assert!(c.usage().contains("--file PATH"));
         // Commands without a file refuse --file.
         assert!(Command::new("deng", "x").parse(["--file", "a"]).is_err());
+    }
+
+    #[test]
+    fn the_viscous_model_is_for_given_designs_only() {
+        use flapmech::evaluate::AeroModel;
+        assert_eq!(AeroChoice::parse("ns2d").unwrap(), AeroChoice::Ns2d(None));
+        assert_eq!(
+            AeroChoice::parse("ns2d=500").unwrap(),
+            AeroChoice::Ns2d(Some(500.0))
+        );
+        for bad in [
+            "ns2d=0", "ns2d=nan", "ns2d=inf", "ns2d=1e9", "ns2d=", "ns2d=x",
+        ] {
+            assert!(
+                matches!(AeroChoice::parse(bad), Err(FlapError::Usage(_))),
+                "{bad}"
+            );
+        }
+        // A search refuses it, naming where to use it instead.
+        let err = Command::new("deng", "x")
+            .parse(["--aero", "ns2d"])
+            .unwrap_err();
+        assert!(
+            matches!(&err, FlapError::Usage(m) if m.contains("ns2d_designs")),
+            "{err}"
+        );
+        // A command that evaluates given designs takes it, with its Re.
+        let c = Command::new("designs", "x").allows_viscous();
+        let a = run(&c, &["--aero", "ns2d=750", "--quick"]);
+        assert_eq!(a.out, PathBuf::from("results/designs-ns2d-re750-quick"));
+        match a.workflow_config().aero {
+            AeroModel::Ns2d(m) => assert_eq!(m.reynolds, Some(750.0)),
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]

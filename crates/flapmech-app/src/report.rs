@@ -497,6 +497,9 @@ fn model_name(m: &flapmech::evaluate::AeroModel) -> String {
         flapmech::evaluate::AeroModel::Uvlm3d(c) => {
             format!("3-D UVLM ({} × {})", c.chordwise, c.spanwise)
         }
+        flapmech::evaluate::AeroModel::Ns2d(m) => {
+            format!("viscous 2-D ({} × {})", m.n_theta, m.n_mu)
+        }
     }
 }
 
@@ -571,6 +574,17 @@ pub fn markdown(r: &WorkflowResult) -> String {
             flapmech::evaluate::AeroModel::Uvlm3d(c) => format!(
                 "3-D vortex-ring UVLM on the robofly outline stretched to the wing's R²/S, M × N = {} × {}, {} steps per cycle, {} cycles, Polhamus leading-edge suction (η = {}); coefficients converted to the blade-element normalization (r̂2, r̂3 of the wing model)",
                 c.chordwise, c.spanwise, c.steps_per_cycle, c.cycles, c.les_factor
+            ),
+            flapmech::evaluate::AeroModel::Ns2d(m) => format!(
+                "viscous 2-D Navier–Stokes (ns2d), ellipse t/c = {}, {} × {} grid to {} chords, {} steps per period, {} cycles, Re {}",
+                m.thickness,
+                m.n_theta,
+                m.n_mu,
+                m.far_radius,
+                m.steps_per_period,
+                m.cycles,
+                m.reynolds
+                    .map_or("of the design".to_string(), |r| r.to_string())
             ),
         },
         r.config.target_lift_gf

@@ -390,6 +390,7 @@ fn model_name(m: &AeroModel) -> String {
         ),
         AeroModel::QuasiSteady => "the quasi-steady model".into(),
         AeroModel::Uvlm3d(c) => format!("the 3-D UVLM, {} × {}", c.chordwise, c.spanwise),
+        AeroModel::Ns2d(m) => format!("the viscous 2-D model, {} × {}", m.n_theta, m.n_mu),
     }
 }
 

@@ -15,6 +15,8 @@
 mod compare_2d_3d;
 mod fidelity_agreement;
 mod lev_validation;
+mod ns2d_designs;
+mod ns2d_reference;
 mod passive_pitch_pareto;
 mod passive_validation;
 mod pitch_levers;
@@ -36,6 +38,16 @@ const HARNESSES: &[Harness] = &[
         name: "lev",
         about: "leading-edge vortex shedding against published Navier-Stokes results and measurements",
         main: lev_validation::main,
+    },
+    Harness {
+        name: "ns2d",
+        about: "the viscous reference solver against its oracles, and the 2-D vortex-lattice models against it",
+        main: ns2d_reference::main,
+    },
+    Harness {
+        name: "ns2d_designs",
+        about: "the D study's prescribed-pitch designs under the viscous reference, against the 2-D UVLM",
+        main: ns2d_designs::main,
     },
     Harness {
         name: "passive",

@@ -74,12 +74,12 @@ fn study(args: &RunArgs, name: &str) -> WorkflowConfig {
 /// One design flown at the target lift.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub(crate) struct Flown {
-    frequency: f64,
-    c_l: f64,
-    plain: f64,
-    positive: f64,
-    pitch_share: f64,
-    torque: f64,
+    pub(crate) frequency: f64,
+    pub(crate) c_l: f64,
+    pub(crate) plain: f64,
+    pub(crate) positive: f64,
+    pub(crate) pitch_share: f64,
+    pub(crate) torque: f64,
 }
 
 /// The pitch of an entry vector `x` (beyond the geometry) of study `name`,
@@ -114,7 +114,7 @@ fn pitch_of(base: &EvaluatorConfig, r: &WorkflowResult, x: &[f64]) -> EvaluatorC
     c
 }
 
-fn fly(
+pub(crate) fn fly(
     t: Topology,
     c: EvaluatorConfig,
     layout: &[flapmech::topology::P2],
@@ -415,6 +415,22 @@ pub(crate) struct LeversData {
     /// harness printed it (compared as text: its own rounding).
     #[serde(default)]
     other_models: String,
+}
+
+impl LeversData {
+    /// The topology flown.
+    pub(crate) fn topology(&self) -> Topology {
+        self.topology
+    }
+
+    /// Each design's name, evaluator settings, layout and recorded values.
+    pub(crate) fn designs(
+        &self,
+    ) -> impl Iterator<Item = (&str, &EvaluatorConfig, &[flapmech::topology::P2], &Flown)> {
+        self.designs
+            .iter()
+            .map(|d| (d.name.as_str(), &d.config, d.layout.as_slice(), &d.recorded))
+    }
 }
 
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]

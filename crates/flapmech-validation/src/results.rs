@@ -450,6 +450,7 @@ fn model_name(m: &flapmech::evaluate::AeroModel) -> &'static str {
         AeroModel::Uvlm(_) => "2-D UVLM with suction",
         AeroModel::QuasiSteady => "quasi-steady",
         AeroModel::Uvlm3d(_) => "3-D UVLM",
+        AeroModel::Ns2d(_) => "viscous 2-D (ns2d)",
     }
 }
 
@@ -463,6 +464,10 @@ fn model_tag(m: &flapmech::evaluate::AeroModel) -> String {
         },
         AeroModel::QuasiSteady => "-quasi-steady".into(),
         AeroModel::Uvlm3d(_) => "-uvlm3d".into(),
+        AeroModel::Ns2d(m) => match m.reynolds {
+            Some(re) => format!("-ns2d-re{re}"),
+            None => "-ns2d".into(),
+        },
     }
 }
 

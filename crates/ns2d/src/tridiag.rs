@@ -1,0 +1,196 @@
+//! Factored tridiagonal systems, solved many at a time.
+//!
+//! The grid's operators do not change in time (the grid moves with the
+//! body), so every tridiagonal matrix is factored once and each step only
+//! substitutes. `Lanes` holds `lanes` independent systems of `n` rows with
+//! row j of system l at `j * lanes + l`: the inner loop runs over
+//! contiguous lanes.
+
+use std::ops::{Mul, Sub};
+
+/// Values a factored system can be solved for (real or complex).
+pub(crate) trait Scalar: Copy + Sub<Output = Self> + Mul<f64, Output = Self> {}
+impl<T: Copy + Sub<Output = T> + Mul<f64, Output = T>> Scalar for T {}
+
+/// `lanes` tridiagonal systems a_j x_{j−1} + b_j x_j + c_j x_{j+1} = d_j,
+/// factored by the Thomas algorithm (no pivoting: every matrix built here
+/// is diagonally dominant).
+#[derive(Debug, Clone)]
+pub(crate) struct Lanes {
+    n: usize,
+    lanes: usize,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    inv: Vec<f64>,
+}
+
+impl Lanes {
+    /// Factor the systems whose coefficients `coef(j, l)` returns as
+    /// (a, b, c); a of row 0 and c of row n − 1 are ignored.
+    pub(crate) fn factor(
+        n: usize,
+        lanes: usize,
+        coef: impl Fn(usize, usize) -> (f64, f64, f64),
+    ) -> Self {
+        let mut lower = vec![0.0; n * lanes];
+        let mut upper = vec![0.0; n * lanes];
+        let mut inv = vec![0.0; n * lanes];
+        for j in 0..n {
+            for l in 0..lanes {
+                let (a, b, c) = coef(j, l);
+                let k = j * lanes + l;
+                let den = if j == 0 { b } else { b - a * upper[k - lanes] };
+                inv[k] = 1.0 / den;
+                upper[k] = if j + 1 < n { c / den } else { 0.0 };
+                lower[k] = if j == 0 { 0.0 } else { a };
+            }
+        }
+        Self {
+            n,
+            lanes,
+            lower,
+            upper,
+            inv,
+        }
+    }
+
+    /// Solve in place: `x` holds the right-hand sides on entry.
+    pub(crate) fn solve<T: Scalar>(&self, x: &mut [T]) {
+        let l = self.lanes;
+        debug_assert_eq!(x.len(), self.n * l);
+        for (v, inv) in x[..l].iter_mut().zip(&self.inv) {
+            *v = *v * *inv;
+        }
+        for j in 1..self.n {
+            let (done, rest) = x.split_at_mut(j * l);
+            let prev = &done[(j - 1) * l..];
+            for k in 0..l {
+                let m = j * l + k;
+                rest[k] = (rest[k] - prev[k] * self.lower[m]) * self.inv[m];
+            }
+        }
+        for j in (0..self.n - 1).rev() {
+            let (head, next) = x.split_at_mut((j + 1) * l);
+            let row = &mut head[j * l..];
+            for k in 0..l {
+                row[k] = row[k] - next[k] * self.upper[j * l + k];
+            }
+        }
+    }
+}
+
+/// One periodic tridiagonal system a_i x_{i−1} + b_i x_i + c_i x_{i+1} = d_i
+/// (indices mod n), by the Sherman–Morrison correction of a Thomas solve.
+#[derive(Debug, Clone)]
+pub(crate) struct Periodic {
+    core: Lanes,
+    /// The solution for the correction vector u.
+    q: Vec<f64>,
+    /// a_0 / γ, the last entry of v.
+    v_last: f64,
+    /// 1 / (1 + v·q).
+    scale: f64,
+}
+
+impl Periodic {
+    /// Factor the system with coefficients `coef(i)` = (a, b, c), n ≥ 3.
+    pub(crate) fn factor(n: usize, coef: impl Fn(usize) -> (f64, f64, f64)) -> Self {
+        let (a0, b0, _) = coef(0);
+        let (_, _, cn) = coef(n - 1);
+        let gamma = -b0;
+        let core = Lanes::factor(n, 1, |i, _| {
+            let (a, b, c) = coef(i);
+            if i == 0 {
+                (0.0, b - gamma, c)
+            } else if i == n - 1 {
+                (a, b - a0 * cn / gamma, 0.0)
+            } else {
+                (a, b, c)
+            }
+        });
+        let mut q = vec![0.0; n];
+        q[0] = gamma;
+        q[n - 1] = cn;
+        core.solve(&mut q);
+        let v_last = a0 / gamma;
+        let scale = 1.0 / (1.0 + q[0] + v_last * q[n - 1]);
+        Self {
+            core,
+            q,
+            v_last,
+            scale,
+        }
+    }
+
+    /// Solve in place.
+    pub(crate) fn solve(&self, x: &mut [f64]) {
+        self.core.solve_single(x);
+        let n = x.len();
+        let f = (x[0] + self.v_last * x[n - 1]) * self.scale;
+        for (xi, qi) in x.iter_mut().zip(&self.q) {
+            *xi -= f * qi;
+        }
+    }
+}
+
+impl Lanes {
+    /// [`Lanes::solve`] for one lane, as plain loops (the lane-wise form's
+    /// row splitting costs more than the arithmetic when there is one lane).
+    pub(crate) fn solve_single(&self, x: &mut [f64]) {
+        debug_assert_eq!(self.lanes, 1);
+        let n = self.n;
+        let (lower, upper, inv) = (&self.lower[..n], &self.upper[..n], &self.inv[..n]);
+        let x = &mut x[..n];
+        x[0] *= inv[0];
+        for j in 1..n {
+            x[j] = (x[j] - x[j - 1] * lower[j]) * inv[j];
+        }
+        for j in (0..n - 1).rev() {
+            x[j] -= x[j + 1] * upper[j];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn residual(
+        n: usize,
+        coef: &dyn Fn(usize) -> (f64, f64, f64),
+        x: &[f64],
+        d: &[f64],
+        periodic: bool,
+    ) -> f64 {
+        let mut worst: f64 = 0.0;
+        for j in 0..n {
+            let (a, b, c) = coef(j);
+            let mut r = b * x[j] - d[j];
+            if j > 0 {
+                r += a * x[j - 1];
+            } else if periodic {
+                r += a * x[n - 1];
+            }
+            if j + 1 < n {
+                r += c * x[j + 1];
+            } else if periodic {
+                r += c * x[0];
+            }
+            worst = worst.max(r.abs());
+        }
+        worst
+    }
+
+    #[test]
+    fn thomas_and_periodic_solve_their_systems() {
+        let n = 17;
+        let coef = |j: usize| (-1.0 - 0.1 * j as f64, 4.0 + (j as f64).sin(), -0.7);
+        let d: Vec<f64> = (0..n).map(|j| (j as f64 * 0.37).cos()).collect();
+        let mut x = d.clone();
+        Lanes::factor(n, 1, |j, _| coef(j)).solve(&mut x);
+        assert!(residual(n, &coef, &x, &d, false) < 1e-13);
+        let mut y = d.clone();
+        Periodic::factor(n, coef).solve(&mut y);
+        assert!(residual(n, &coef, &y, &d, true) < 1e-13);
+    }
+}
