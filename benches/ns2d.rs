@@ -1,4 +1,4 @@
-//! One hover cycle of the Wang, Birch & Dickinson (2004) symmetric case at
+//! ns2d: one hover cycle of the Wang, Birch & Dickinson (2004) symmetric case at
 //! Re 75, at the validation resolution (docs/performance.md), from rest.
 //! A cycle from rest costs what a later cycle does: the step count and the
 //! grid are fixed.
