@@ -137,13 +137,13 @@ fn check_accounting(config: &mut EvaluatorConfig) -> Result<(), FlapError> {
 ///
 /// # Errors
 /// [`FlapError::Config`] for [`PowerAccounting::Total`] with the
-/// quasi-steady or 3-D model.
+/// quasi-steady or 3-D model (the 2-D UVLM and ns2d give the pitch moment).
 pub fn check_total_power(aero: &AeroModel, accounting: PowerAccounting) -> Result<(), FlapError> {
     if accounting == PowerAccounting::Total
         && !matches!(aero, AeroModel::Uvlm(_) | AeroModel::Ns2d(_))
     {
         return Err(FlapError::Config(
-            "the total power (sweep and pitch) needs the pitch moment of the 2-D UVLM (--aero suction or shedding); the quasi-steady and 3-D models give the sweep's power only".into(),
+            "the total power (sweep and pitch) needs a pitch moment, from the 2-D UVLM (--aero suction or shedding) or the viscous model; the quasi-steady and 3-D models give the sweep's power only".into(),
         ));
     }
     Ok(())

@@ -246,28 +246,26 @@ fn last_period<M: Motion>(
         let about_axis = s.moment + r[0] * s.force[1] - r[1] * s.force[0];
         [2.0 * s.force[1], 2.0 * s.force[0], 2.0 * about_axis]
     };
-    for c in 0..whole {
-        let period_samples = &samples[first + c * n..first + (c + 1) * n];
-        let lift = period_samples
-            .iter()
-            .map(|s| coefficients(s)[0])
-            .sum::<f64>()
-            / n as f64;
-        out.cycle_lift.push(lift);
+    // Each sample's coefficients once, for the periods' means and the
+    // phase average.
+    let coeffs: Vec<[f64; 3]> = samples[first..].iter().map(coefficients).collect();
+    for period_coeffs in coeffs.chunks_exact(n) {
+        out.cycle_lift
+            .push(period_coeffs.iter().map(|c| c[0]).sum::<f64>() / n as f64);
     }
     // The phase average over the last `averaged_cycles` periods, on the
     // kinematics' own clock (which the smooth start delays) of the last.
     let k = model.averaged_cycles.clamp(1, whole.max(1));
-    let last = samples.len() - n;
+    let last = coeffs.len() - n;
     for i in 0..n {
         let mut sum = [0.0; 3];
         for c in 0..k {
-            let v = coefficients(&samples[last + i - c * n]);
-            for (a, b) in sum.iter_mut().zip(v) {
+            for (a, b) in sum.iter_mut().zip(coeffs[last + i - c * n]) {
                 *a += b / k as f64;
             }
         }
-        out.t.push(sim.motion().inner_time(samples[last + i].t));
+        out.t
+            .push(sim.motion().inner_time(samples[first + last + i].t));
         out.c_l.push(sum[0]);
         out.c_h.push(sum[1]);
         out.c_m.push(sum[2]);

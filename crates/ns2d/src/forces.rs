@@ -51,13 +51,15 @@ pub(crate) struct Loads {
     pub(crate) moment: f64,
 }
 
-/// Pressure and shear integrated over the body.
+/// Pressure and shear integrated over the body; `p` receives the wall
+/// pressure (up to a constant).
 pub(crate) fn surface(
     grid: &Grid,
     omega: &[f64],
     state: &BodyState,
     viscosity: f64,
     rho: f64,
+    p: &mut [f64],
 ) -> Loads {
     let nt = grid.n_theta;
     let frame = Frame::new(state);
@@ -73,8 +75,9 @@ pub(crate) fn surface(
         -rho * (a.conj() * tangent).re + mu * flux
     };
     // p by the trapezoidal rule around the body; the closing mismatch (zero
-    // for the exact solution) is spread evenly.
-    let mut p = vec![0.0; nt];
+    // for the exact solution) is spread evenly. `p` is the caller's
+    // scratch row (n_theta values), so that a step allocates nothing.
+    p[0] = 0.0;
     let g0 = gradient(0);
     let mut prev = g0;
     for i in 1..nt {

@@ -128,24 +128,21 @@ impl Poisson {
         self.system.solve(&mut self.spectrum);
         psi[..nt].copy_from_slice(wall);
         for j in 1..nm {
-            self.inverse_row(j - 1, 1.0, &mut psi[j * nt..(j + 1) * nt]);
+            self.inverse_row(j - 1, false, &mut psi[j * nt..(j + 1) * nt]);
         }
-        self.inverse_row(nm - 2, f64::NAN, &mut psi[nm * nt..(nm + 1) * nt]);
+        self.inverse_row(nm - 2, true, &mut psi[nm * nt..(nm + 1) * nt]);
     }
 
-    /// ψ of one row from its modes; `factor` NaN means "times the decay
-    /// ratios" (the outer row).
-    fn inverse_row(&mut self, row: usize, factor: f64, out: &mut [f64]) {
+    /// ψ of one row from its modes; `outer`: the outer row, whose modes are
+    /// the last interior row's times the decay ratios (plus mode 0's step).
+    fn inverse_row(&mut self, row: usize, outer: bool, out: &mut [f64]) {
         let m = self.modes;
         let spec = &self.spectrum[row * m..(row + 1) * m];
-        for (k, (b, s)) in self.buffer.iter_mut().zip(spec).enumerate() {
-            *b = if factor.is_nan() {
-                *s * self.decay[k]
-            } else {
-                *s * factor
-            };
-        }
-        if factor.is_nan() {
+        self.buffer.copy_from_slice(spec);
+        if outer {
+            for (b, d) in self.buffer.iter_mut().zip(&self.decay) {
+                *b *= *d;
+            }
             self.buffer[0] += self.outer_step;
         }
         // The real transform's end modes have no imaginary part.

@@ -58,6 +58,11 @@ struct Work {
     wall: Vec<f64>,
     outer: Vec<f64>,
     slip: Vec<f64>,
+    /// The far field's stream function −U·(y, −x) + Ω r²/2 at every node
+    /// for the step's body state: both Poisson solves of a step use it.
+    motion_psi: Vec<f64>,
+    /// The wall pressure of the force integration.
+    pressure: Vec<f64>,
 }
 
 impl<M: Motion> std::fmt::Debug for Simulation<M> {
@@ -96,6 +101,8 @@ impl<M: Motion> Simulation<M> {
             wall: vec![0.0; nt],
             outer: vec![0.0; nt],
             slip: vec![0.0; nt],
+            motion_psi: vec![0.0; n],
+            pressure: vec![0.0; nt],
         };
         let mut sim = Self {
             body,
@@ -122,7 +129,8 @@ impl<M: Motion> Simulation<M> {
         // The flow at rest but for the body's own motion: the potential
         // flow that slips along the body (the first step's vorticity
         // removes the slip).
-        sim.stream_function(&state);
+        sim.set_motion(&state);
+        sim.stream_function();
         Ok(sim)
     }
 
@@ -141,7 +149,8 @@ impl<M: Motion> Simulation<M> {
             *w = vorticity(x.re, x.im);
         }
         let state = self.state;
-        self.stream_function(&state);
+        self.set_motion(&state);
+        self.stream_function();
         Ok(())
     }
 
@@ -216,6 +225,7 @@ impl<M: Motion> Simulation<M> {
                 t: self.t,
             });
         }
+        self.set_motion(&next);
         self.extrapolate_advection();
         self.lost_circulation += dt * self.outflux();
         self.outer_vorticity();
@@ -225,14 +235,14 @@ impl<M: Motion> Simulation<M> {
         let mut provisional = std::mem::take(&mut self.work.omega_next);
         self.diffuse_into(&mut provisional);
         std::mem::swap(&mut self.omega, &mut provisional);
-        self.stream_function(&next);
+        self.stream_function();
         self.body_slip();
         std::mem::swap(&mut self.omega, &mut provisional);
         self.solve_wall_vorticity();
         self.diffuse_into(&mut provisional);
         std::mem::swap(&mut self.omega, &mut provisional);
         self.work.omega_next = provisional;
-        self.stream_function(&next);
+        self.stream_function();
         // Rotate: this step's term becomes the newest of the two kept.
         self.nonlinear_prev.swap(0, 1);
         std::mem::swap(&mut self.nonlinear, &mut self.nonlinear_prev[0]);
@@ -308,10 +318,19 @@ impl<M: Motion> Simulation<M> {
             .sum()
     }
 
-    /// ψ (relative to the body) from the current ω and the body state.
-    fn stream_function(&mut self, state: &BodyState) {
-        let nt = self.grid.n_theta;
+    /// The far field's stream function for body state `state`, at every
+    /// node, into `work.motion_psi`.
+    fn set_motion(&mut self, state: &BodyState) {
         let frame = Frame::new(state);
+        for (m, z) in self.work.motion_psi.iter_mut().zip(&self.grid.z) {
+            *m = frame.motion_stream(*z);
+        }
+    }
+
+    /// ψ (relative to the body) from the current ω and the body state of
+    /// the last [`Self::set_motion`].
+    fn stream_function(&mut self) {
+        let nt = self.grid.n_theta;
         for ((s, w), m) in self
             .work
             .source
@@ -321,8 +340,13 @@ impl<M: Motion> Simulation<M> {
         {
             *s = w * m;
         }
-        for i in 0..nt {
-            self.work.wall_psi[i] = -frame.motion_stream(self.grid.z[i]);
+        for (w, m) in self
+            .work
+            .wall_psi
+            .iter_mut()
+            .zip(&self.work.motion_psi[..nt])
+        {
+            *w = -m;
         }
         // The vorticity that has left the grid has taken its circulation
         // with it: what remains inside, and so the circulation round the
@@ -334,8 +358,8 @@ impl<M: Motion> Simulation<M> {
             -self.lost_circulation,
             &mut self.psi,
         );
-        for (p, z) in self.psi.iter_mut().zip(&self.grid.z) {
-            *p += frame.motion_stream(*z);
+        for (p, m) in self.psi.iter_mut().zip(&self.work.motion_psi) {
+            *p += m;
         }
     }
 
@@ -406,6 +430,7 @@ impl<M: Motion> Simulation<M> {
             &self.state,
             self.config.viscosity,
             rho,
+            &mut self.work.pressure,
         );
         let impulse = forces::impulse(&self.grid, &self.omega, &self.state, self.body.area());
         let dt = self.config.time_step;
